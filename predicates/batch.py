@@ -1,14 +1,23 @@
 """Vectorized orient2d and incircle over (n, 2) float64 arrays.
 
-The stage-A filter runs in numpy on every row, with the same bounds and the same exponent guard as
-the scalar predicates; only the rows it cannot decide go to the exact path, one by one. So a batch
-answer equals the scalar answer on every row.
+The stage-A filter runs in numpy on every row, in blocks of ``_BLOCK`` rows so that its
+temporaries stay in cache, with the same bounds and guards as the scalar predicates (core.py
+proves them). Only the rows it cannot decide go exact: for orient2d, a vectorized expansion stage
+(``_expansion``) for rows in its range and Python integers for the rest; for incircle, Python
+integers row by row. So a batch answer equals the scalar answer on every row.
+
+Finiteness is checked on the undecided rows only: a NaN or an infinity always makes the filter's
+error bound NaN or infinite, so such a row is never decided by the filter.
 """
 import numpy as np
 
-from .core import _TINY, _HUGE, _float_orient_exact, ccwerrboundA, iccerrboundA
-from ._exact import incircle_exact, point_to_exact
+from . import _expansion
+from .core import (_HUGE, _INCIRCLE_LO, _TINY, _float_incircle_exact, _float_orient_exact,
+                   ccwerrboundA, iccerrboundA)
 from .errors import PredicateInputError
+
+_BLOCK = 8192  # rows per filter block: measured fastest of 2**12 .. 2**16 (benchmarks/)
+_MIN_VECTOR_ROWS = 256  # below this many undecided rows, integers row by row beat the vector stage
 
 
 def _as_points(array, name):
@@ -26,12 +35,17 @@ def _as_points(array, name):
     if raw.dtype != np.float64 and not np.array_equal(points.astype(raw.dtype), raw):
         raise PredicateInputError(name, f"array of dtype {raw.dtype}",
                                   "some coordinates are not exactly representable in float64")
-    finite = np.isfinite(points).all(axis=1)
-    if not finite.all():
-        row = int(np.flatnonzero(~finite)[0])
-        raise PredicateInputError(name, points[row].tolist(),
-                                  f"row {row} has a NaN or infinite coordinate")
     return points
+
+
+def _check_finite(columns, names, rows):
+    """Raise PredicateInputError naming the first row (of `rows`) with a NaN or infinite coordinate."""
+    for i in range(0, len(columns), 2):
+        finite = np.isfinite(columns[i]) & np.isfinite(columns[i + 1])
+        if not finite.all():
+            k = int(np.flatnonzero(~finite)[0])
+            raise PredicateInputError(names[i // 2], [float(columns[i][k]), float(columns[i + 1][k])],
+                                      f"row {int(rows[k])} has a NaN or infinite coordinate")
 
 
 def _same_length(arrays, names):
@@ -39,6 +53,54 @@ def _same_length(arrays, names):
     for array, name in zip(arrays, names):
         if len(array) != n:
             raise PredicateInputError(name, f"{len(array)} rows", f"expected {n} rows like the first argument")
+
+
+def _orient2d_filter(ax, ay, bx, by, cx, cy, signs):
+    """Stage A on one block: write decided signs (+-1) into `signs`, 0 where the filter cannot decide.
+
+    Shewchuk's test |det| > ccwerrboundA * (|detleft| + |detright|), with two exact rewrites that
+    save passes: fl(|detleft| + |detright|) = max(|fl(detleft + detright)|, |det|) (the two sums
+    agree in reals, so they round alike), and |det| > ccwerrboundA * |det| holds for every nonzero
+    det, so the test is |det| > ccwerrboundA * |detleft + detright| and det != 0. The bound is raised
+    to _TINY, which leaves undecided every row with detsum < _TINY (there |det| <= detsum < _TINY),
+    as the guard in core.py requires. A NaN or infinite coordinate makes detleft or detright NaN or
+    infinite, hence det or the bound NaN or infinite, and the row stays undecided. The one decided
+    row with an infinite intermediate has finite detleft and detright of opposite signs whose
+    difference overflows: there is no cancellation, and the sign of det is the exact sign.
+    """
+    detleft = ax - cx
+    t = by - cy
+    detleft *= t
+    detright = ay - cy
+    np.subtract(bx, cx, out=t)
+    detright *= t
+    det = np.subtract(detleft, detright, out=t)
+    errbound = detleft
+    errbound += detright
+    np.abs(errbound, out=errbound)
+    errbound *= ccwerrboundA
+    np.maximum(errbound, _TINY, out=errbound)
+    positive = det > errbound
+    np.negative(errbound, out=errbound)
+    np.subtract(positive.view(np.int8), (det < errbound).view(np.int8), out=signs)
+
+
+def _orient2d_exact_rows(columns):
+    """Exact orient2d signs (int8) of the rows given as six float64 columns."""
+    n = len(columns[0])
+    if n < _MIN_VECTOR_ROWS:
+        rows = np.stack(columns, axis=1).tolist()
+        return np.array([_float_orient_exact(*row) for row in rows], dtype=np.int8)
+    signs = np.empty(n, dtype=np.int8)
+    vector = _expansion.in_expansion_range(columns)
+    for start in range(0, n, _BLOCK):
+        block = slice(start, start + _BLOCK)
+        signs[block] = _expansion.orient2d_signs(*[column[block] for column in columns])
+    rest = np.flatnonzero(~vector)
+    if len(rest):
+        rows = np.stack([column[rest] for column in columns], axis=1).tolist()
+        signs[rest] = [_float_orient_exact(*row) for row in rows]
+    return signs
 
 
 def orient2d_batch(a, b, c):
@@ -70,19 +132,44 @@ def orient2d_batch(a, b, c):
     b = _as_points(b, "b")
     c = _as_points(c, "c")
     _same_length((a, b, c), ("a", "b", "c"))
+    n = len(a)
+    signs = np.empty(n, dtype=np.int8)
     with np.errstate(all="ignore"):
-        detleft = (a[:, 0] - c[:, 0]) * (b[:, 1] - c[:, 1])
-        detright = (a[:, 1] - c[:, 1]) * (b[:, 0] - c[:, 0])
-        det = detleft - detright
-        detsum = np.abs(detleft) + np.abs(detright)
-        errbound = ccwerrboundA * detsum
-        decided = (np.abs(det) > errbound) & (detsum >= _TINY) & (detsum <= _HUGE)
-    signs = np.sign(det).astype(np.int8)
-    undecided = np.flatnonzero(~decided)
-    if len(undecided):
-        rows = np.concatenate([a[undecided], b[undecided], c[undecided]], axis=1).tolist()
-        signs[undecided] = [_float_orient_exact(*row) for row in rows]
+        for start in range(0, n, _BLOCK):
+            rows = slice(start, start + _BLOCK)
+            _orient2d_filter(a[rows, 0], a[rows, 1], b[rows, 0], b[rows, 1], c[rows, 0], c[rows, 1],
+                             signs[rows])
+        undecided = np.flatnonzero(signs == 0)
+        if len(undecided):
+            columns = [p[undecided, k] for p in (a, b, c) for k in (0, 1)]
+            _check_finite(columns, ("a", "b", "c"), undecided)
+            signs[undecided] = _orient2d_exact_rows(columns)
     return signs
+
+
+def _incircle_filter(ax, ay, bx, by, cx, cy, dx, dy, signs):
+    """Stage A of incircle on one block, with core.py's guards: signs +-1 where decided, else 0."""
+    adx, ady = ax - dx, ay - dy
+    bdx, bdy = bx - dx, by - dy
+    cdx, cdy = cx - dx, cy - dy
+    bdxcdy, cdxbdy = bdx * cdy, cdx * bdy
+    cdxady, adxcdy = cdx * ady, adx * cdy
+    adxbdy, bdxady = adx * bdy, bdx * ady
+    alift = adx * adx + ady * ady
+    blift = bdx * bdx + bdy * bdy
+    clift = cdx * cdx + cdy * cdy
+    det = (alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy)
+           + clift * (adxbdy - bdxady))
+    permanent = ((np.abs(bdxcdy) + np.abs(cdxbdy)) * alift
+                 + (np.abs(cdxady) + np.abs(adxcdy)) * blift
+                 + (np.abs(adxbdy) + np.abs(bdxady)) * clift)
+    errbound = iccerrboundA * permanent
+    guarded = permanent <= _HUGE
+    for difference in (adx, ady, bdx, bdy, cdx, cdy):
+        magnitude = np.abs(difference)
+        guarded &= (magnitude >= _INCIRCLE_LO) | (magnitude == 0.0)
+    decided = guarded & (np.abs(det) > errbound)
+    np.copyto(signs, np.where(decided, np.sign(det), 0.0), casting="unsafe")
 
 
 def incircle_batch(a, b, c, d):
@@ -90,6 +177,20 @@ def incircle_batch(a, b, c, d):
 
     Each row's sign equals ``incircle(a[i], b[i], c[i], d[i])``: POSITIVE (1) when d lies strictly
     inside the circle through a, b, c given counter-clockwise.
+
+    Parameters
+    ----------
+    a, b, c, d : array_like, shape (n, 2)
+        float64 coordinates (integer arrays are accepted when every value is exact in float64).
+
+    Returns
+    -------
+    numpy.ndarray of int8, shape (n,)
+
+    Raises
+    ------
+    PredicateInputError
+        On a wrong shape, a non-numeric dtype, mismatched lengths, NaN or infinity.
 
     Examples
     --------
@@ -101,27 +202,19 @@ def incircle_batch(a, b, c, d):
     c = _as_points(c, "c")
     d = _as_points(d, "d")
     _same_length((a, b, c, d), ("a", "b", "c", "d"))
+    n = len(a)
+    signs = np.empty(n, dtype=np.int8)
     with np.errstate(all="ignore"):
-        adx, ady = a[:, 0] - d[:, 0], a[:, 1] - d[:, 1]
-        bdx, bdy = b[:, 0] - d[:, 0], b[:, 1] - d[:, 1]
-        cdx, cdy = c[:, 0] - d[:, 0], c[:, 1] - d[:, 1]
-        bdxcdy, cdxbdy = bdx * cdy, cdx * bdy
-        cdxady, adxcdy = cdx * ady, adx * cdy
-        adxbdy, bdxady = adx * bdy, bdx * ady
-        alift = adx * adx + ady * ady
-        blift = bdx * bdx + bdy * bdy
-        clift = cdx * cdx + cdy * cdy
-        det = (alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy)
-               + clift * (adxbdy - bdxady))
-        permanent = ((np.abs(bdxcdy) + np.abs(cdxbdy)) * alift
-                     + (np.abs(cdxady) + np.abs(adxcdy)) * blift
-                     + (np.abs(adxbdy) + np.abs(bdxady)) * clift)
-        decided = ((np.abs(det) > iccerrboundA * permanent)
-                   & (permanent >= _TINY) & (permanent <= _HUGE))
-    signs = np.sign(det).astype(np.int8)
-    for i in np.flatnonzero(~decided).tolist():
-        signs[i] = incircle_exact(point_to_exact(a[i].tolist()), point_to_exact(b[i].tolist()),
-                                  point_to_exact(c[i].tolist()), point_to_exact(d[i].tolist()))
+        for start in range(0, n, _BLOCK):
+            rows = slice(start, start + _BLOCK)
+            _incircle_filter(a[rows, 0], a[rows, 1], b[rows, 0], b[rows, 1], c[rows, 0], c[rows, 1],
+                             d[rows, 0], d[rows, 1], signs[rows])
+        undecided = np.flatnonzero(signs == 0)
+        if len(undecided):
+            columns = [p[undecided, k] for p in (a, b, c, d) for k in (0, 1)]
+            _check_finite(columns, ("a", "b", "c", "d"), undecided)
+            rows = np.stack(columns, axis=1).tolist()
+            signs[undecided] = [_float_incircle_exact(*row) for row in rows]
     return signs
 
 

@@ -6,15 +6,50 @@ Predicates", Discrete & Computational Geometry 18 (1997), and his predicates.c. 
 
 Deviations from predicates.c, each needed for a proof that holds for every double:
 
-* Shewchuk's error bounds assume that no operation overflows or underflows. The filter here decides
-  only when the magnitude it compares against (``detsum`` or ``permanent``) lies in
-  [``_TINY``, ``_HUGE``]; outside that range, and for any non-finite intermediate, the exact path
-  decides. At ``detsum >= 2**-800`` an underflowed product is off by at most 2**-1075, far below the
-  16 eps**2 * detsum of slack in ``ccwerrboundA``; at ``detsum <= 2**1000`` no operation overflows.
-  This is what gives (0, 0), (0, 5e-324), (5e-324, 0) its true sign, NEGATIVE, where predicates.c
-  answers 0.
-* Stages B to D (floating-point expansions) are replaced by exact integer or rational arithmetic;
-  ARCHITECTURE.md gives the measurement behind that choice.
+* Shewchuk's error bounds assume that no operation overflows or underflows; the filters here carry
+  their own guards, proved below, and the exact path decides everything outside them. This is what
+  gives (0, 0), (0, 5e-324), (5e-324, 0) its true sign, NEGATIVE, where predicates.c answers 0.
+* Stages B to D (floating-point expansions) are replaced by exact integer arithmetic on the
+  significands (``_float_orient_exact``, ``_float_incircle_exact``); the batch forms add a vectorized
+  expansion stage (``_expansion``). ARCHITECTURE.md gives the measurements behind that choice.
+
+Why the orient2d filter is sound for every pair of finite doubles
+-----------------------------------------------------------------
+Binary64, round to nearest even, u = 2**-53, v = u / (1 + u). Write x = ax - cx, y = by - cy,
+z = ay - cy, w = bx - cx (exact reals), T = x*y - z*w (the exact determinant), and L = detleft,
+R = detright, D = det, S = detsum, B = fl(ccwerrboundA * S) for the computed values. The filter
+returns POSITIVE only when D > B with ``_TINY`` = 2**-800 <= S <= ``_HUGE`` = the largest double.
+
+1. Overflow. ``S <= _HUGE`` means S is finite (it also rejects NaN: comparisons with NaN are
+   false). An overflowed difference or product would be +-inf, and would make S infinite or NaN
+   (inf * 0 is NaN), so nothing overflowed; |D| <= S and B < S because rounding is monotone.
+2. Underflow. A difference of two doubles never loses anything to underflow (both are multiples of
+   2**-1074, so is their difference, and below 2**-1022 every such multiple is a double), so
+   fl(x) = x(1 + d) with |d| <= v. A product may underflow: fl(X*Y) = X*Y*(1 + d) + h with
+   |d| <= v and |h| <= 2**-1075. S >= 2**-800 and e*S >= 2**-852 are normal, so S and B carry
+   relative errors only, and a subtraction (D) never carries an h.
+3. Bound. With c = (1 + v)**3 - 1 and M = |L| + |R|: |L - x*y| <= c*|x*y| + |h_L| and
+   |x*y| <= (|L| + |h_L|) / (1 - v)**3, so |(L - R) - T| <= E = c/(1 - v)**3 * (M + 2h) + 2h,
+   h = 2**-1075. Rounding is monotone and B is a double, so D > B implies L - R > B >=
+   ccwerrboundA * (1 - v)**2 * M. Hence T > M*K - 2h*(1 + c/(1 - v)**3) with
+   K = ccwerrboundA*(1 - v)**2 - c/(1 - v)**3, and K > 0.99 u**2 (computed exactly in
+   tests/test_predicates_core.py). M >= S/(1 + v) > 2**-801 gives M*K > 2**-907, while the
+   underflow term is below 2**-1073: T > 0. The NEGATIVE branch is the mirror image.
+
+The guard costs nothing on the fast path: it is one chained comparison, and ``_HUGE`` being the
+largest double, every input whose products stay finite is filtered (coordinates up to ~1e154).
+
+Why the incircle filter is sound
+--------------------------------
+Shewchuk proves |det - exact| <= iccerrboundA * permanent when no operation overflows or
+underflows (paper, section 4.3). Here no overflow follows from a finite ``permanent`` as in step 1
+(every lift and every product of the determinant is bounded by a term of the permanent). No
+underflow follows from requiring every nonzero difference ``adx .. cdy`` to be at least
+``_INCIRCLE_LO`` = 2**-240 in magnitude: every product of two differences is then 0 or at least
+2**-480; a lift is 0 or at least 2**-480; a difference of two such products is a multiple of
+2**-532, so it is 0 or at least 2**-532; and the outer products are 0 or at least 2**-1012, all
+normal. (A lower bound on the permanent alone would not do: an underflowed inner product can be
+multiplied by a huge lift.) Rows outside the guard go exact.
 """
 import math
 
@@ -25,28 +60,40 @@ epsilon = 2.0 ** -53
 ccwerrboundA = (3.0 + 16.0 * epsilon) * epsilon
 iccerrboundA = (10.0 + 96.0 * epsilon) * epsilon
 _TINY = 2.0 ** -800
-_HUGE = 2.0 ** 1000
+_HUGE = 1.7976931348623157e308  # the largest double: "<= _HUGE" means finite and not NaN
+_INCIRCLE_LO = 2.0 ** -240
 _frexp = math.frexp
 _SCALE53 = 9007199254740992.0  # 2**53
 
 
-def _float_orient_exact(ax, ay, bx, by, cx, cy):
-    """Exact orientation sign of six finite Python floats, in Python integers.
+def _scaled_integers(values):
+    """Finite doubles as integers sharing one power-of-two scale (the same positive factor for all).
 
-    Each double is m * 2**e with an integer m of at most 53 bits; shifting every m to the smallest
-    exponent present makes the determinant an integer expression, evaluated without rounding.
+    Each double is m * 2**(e - 53) with an integer m of at most 53 bits (``frexp``); shifting every
+    m to the smallest exponent present turns a polynomial in the values into an integer one with the
+    same sign, evaluated without rounding.
     """
-    values = (ax, ay, bx, by, cx, cy)
-    parts = []
-    emin = 0
-    for v in values:
-        f, e = _frexp(v)
-        m = int(f * _SCALE53)
-        parts.append((m, e))
-        if m and e < emin:
-            emin = e
-    ax, ay, bx, by, cx, cy = [m << (e - emin) if m else 0 for m, e in parts]
+    parts = [_frexp(v) for v in values]
+    emin = min([e for f, e in parts if f], default=0)
+    return [int(f * _SCALE53) << (e - emin) if f else 0 for f, e in parts]
+
+
+def _float_orient_exact(ax, ay, bx, by, cx, cy):
+    """Exact orientation sign of six finite Python floats, in Python integers."""
+    ax, ay, bx, by, cx, cy = _scaled_integers((ax, ay, bx, by, cx, cy))
     det = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
+    return POSITIVE if det > 0 else (NEGATIVE if det < 0 else ZERO)
+
+
+def _float_incircle_exact(ax, ay, bx, by, cx, cy, dx, dy):
+    """Exact incircle sign of eight finite Python floats, in Python integers."""
+    ax, ay, bx, by, cx, cy, dx, dy = _scaled_integers((ax, ay, bx, by, cx, cy, dx, dy))
+    adx, ady = ax - dx, ay - dy
+    bdx, bdy = bx - dx, by - dy
+    cdx, cdy = cx - dx, cy - dy
+    det = ((adx * adx + ady * ady) * (bdx * cdy - cdx * bdy)
+           + (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy)
+           + (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady))
     return POSITIVE if det > 0 else (NEGATIVE if det < 0 else ZERO)
 
 
@@ -94,7 +141,7 @@ def orient2d(a, b, c):
                     return POSITIVE
                 if -det > ccwerrboundA * detsum:
                     return NEGATIVE
-            if det - det == 0.0 or detsum == 0.0:  # every intermediate finite: inputs were finite
+            if det - det == 0.0:  # det finite, so every input was finite (inf and NaN propagate)
                 return _float_orient_exact(ax, ay, bx, by, cx, cy)
     except (TypeError, ValueError):
         pass  # the exact path below names the bad argument
@@ -159,16 +206,26 @@ def incircle(a, b, c, d):
             permanent = ((abs(bdxcdy) + abs(cdxbdy)) * alift
                          + (abs(cdxady) + abs(adxcdy)) * blift
                          + (abs(adxbdy) + abs(bdxady)) * clift)
-            if _TINY <= permanent <= _HUGE:
+            if permanent <= _HUGE and _has_no_tiny_difference(adx, ady, bdx, bdy, cdx, cdy):
                 errbound = iccerrboundA * permanent
                 if det > errbound:
                     return POSITIVE
                 if -det > errbound:
                     return NEGATIVE
+            if det - det == 0.0:  # det finite, so every input was finite
+                return _float_incircle_exact(ax, ay, bx, by, cx, cy, dx, dy)
     except (TypeError, ValueError):
         pass
     return incircle_exact(point_to_exact(a, "a"), point_to_exact(b, "b"),
                           point_to_exact(c, "c"), point_to_exact(d, "d"))
+
+
+def _has_no_tiny_difference(*differences):
+    """True when every difference is 0 or at least _INCIRCLE_LO in magnitude (the incircle guard)."""
+    for d in differences:
+        if d and -_INCIRCLE_LO < d < _INCIRCLE_LO:
+            return False
+    return True
 
 
 __all__ = ["orient2d", "incircle", "ccwerrboundA", "iccerrboundA", "epsilon"]
