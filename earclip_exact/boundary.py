@@ -1,0 +1,503 @@
+"""From input rings to the oriented boundary of the region: the degeneracy pre-processing.
+
+The region of the rings (outer rings turned counter-clockwise, holes clockwise) is {w = 1}, where w
+is the winding number of the oriented rings. This module computes the boundary of that region as
+a set of directed edges between input points, each with the region on its left, such that
+
+* no point of the input lies in the open interior of an edge (edges are split at such points);
+* no two edges overlap or cross (pieces running both ways cancel; a crossing is ill-formed);
+* at every vertex, outgoing and incoming edges alternate around it.
+
+It checks on the way that w is 0 or 1 everywhere, and otherwise raises InvalidPolygonError with an
+exact witness point on no edge, where the winding number is outside {0, 1}.
+
+Why the checks suffice: after splitting and cancelling, the net 1-chain has the same winding
+number as the input off the edges. Across a net edge of multiplicity m, w jumps by m, so m must be
+1. Around a vertex, w steps +1 across each outgoing edge and -1 across each incoming one (turning
+counter-clockwise), so w takes only two consecutive values around the vertex exactly when the
+edges alternate; then every face touching one connected component of edges has w in {k, k+1} for
+one k. The face just left of the component's lexicographically smallest vertex gets its w from the
+other components by an exact ray cast, which fixes k; k must be 0. A proper crossing makes w take
+three values around the crossing point, so it is ill-formed as well.
+"""
+import functools
+import math
+from fractions import Fraction
+
+import numpy as np
+from predicates import orient2d
+
+from .errors import InvalidPolygonError
+from .spatial import Grid
+
+_EPS = 2.0 ** -53
+
+
+class Boundary:
+    """The oriented boundary of the region, as loops of point ids.
+
+    Attributes
+    ----------
+    points : list of tuple
+        Distinct points (exact coordinates), indexed by point id.
+    representative : list of int
+        For each point id, the smallest input vertex index at that point.
+    loops : list of list of int
+        Closed loops of point ids, each with the region on its left; a counter-clockwise loop
+        is the outer boundary of a face, a clockwise one a hole of a face.
+    """
+
+    def __init__(self, points, representative, loops):
+        self.points = points
+        self.representative = representative
+        self.loops = loops
+
+
+# ---------------------------------------------------------------------------- exact measures
+
+def ring_area_sign(xs, ys):
+    """Sign (-1, 0, 1) of the exact signed area of a closed ring given by coordinate lists."""
+    n = len(xs)
+    if n < 3:
+        return 0
+    if all(type(v) is float for v in xs) and all(type(v) is float for v in ys):
+        x = np.array(xs)
+        y = np.array(ys)
+        xn = np.roll(x, -1)
+        yn = np.roll(y, -1)
+        with np.errstate(all="ignore"):
+            left = x * yn
+            right = xn * y
+            area = float(np.sum(left - right))
+            magnitude = float(np.sum(np.abs(left)) + np.sum(np.abs(right)))
+        # Every product and difference rounds with relative error eps, the sum adds at most
+        # (n - 1) eps of the magnitude; (n + 3) eps (1 + 1e-3) bounds it all for n < 2**40.
+        if 2.0 ** -800 <= magnitude <= 2.0 ** 1000 and n < 2 ** 40:
+            bound = (n + 3) * _EPS * magnitude * 1.001
+            if area > bound:
+                return 1
+            if area < -bound:
+                return -1
+    total = Fraction(0)
+    for i in range(n):
+        j = i + 1 if i + 1 < n else 0
+        total += Fraction(xs[i]) * Fraction(ys[j]) - Fraction(xs[j]) * Fraction(ys[i])
+    return (total > 0) - (total < 0)
+
+
+def _half(dx, dy):
+    """0 for directions in the upper half-plane (angle in [0, pi)), 1 for the lower one."""
+    return 0 if dy > 0 or (dy == 0 and dx > 0) else 1
+
+
+def sort_around(center, neighbours, points):
+    """Return neighbour point ids sorted counter-clockwise by the direction center -> neighbour.
+
+    Directions start at angle 0 (the +x axis) inclusive; no two neighbours may point the same way.
+    """
+    cx, cy = points[center]
+
+    def compare(p, q):
+        hp = _half(points[p][0] - cx, points[p][1] - cy)
+        hq = _half(points[q][0] - cx, points[q][1] - cy)
+        if hp != hq:
+            return hp - hq
+        return -int(orient2d(points[center], points[p], points[q]))
+
+    return sorted(neighbours, key=functools.cmp_to_key(compare))
+
+
+def _strictly_between(p, a, b):
+    """For p collinear with a and b: True when p lies in the open segment ab (p != a, b)."""
+    if p == a or p == b:
+        return False
+    return (min(a[0], b[0]) <= p[0] <= max(a[0], b[0])
+            and min(a[1], b[1]) <= p[1] <= max(a[1], b[1]))
+
+
+def segments_cross(a, b, c, d):
+    """True when the segments ab and cd cross properly (one common point, interior to both)."""
+    o1 = orient2d(a, b, c)
+    o2 = orient2d(a, b, d)
+    if o1 == 0 or o2 == 0 or o1 == o2:
+        return False
+    o3 = orient2d(c, d, a)
+    o4 = orient2d(c, d, b)
+    return o3 != 0 and o4 != 0 and o3 != o4
+
+
+# ---------------------------------------------------------------------------- winding numbers
+
+def winding_number(p, edges, points):
+    """Exact winding number at p of directed edges (pairs of point ids); p must lie on no edge."""
+    px, py = p
+    w = 0
+    for a, b in edges:
+        ax, ay = points[a]
+        bx, by = points[b]
+        if ay <= py < by:  # upward across the horizontal line through p
+            if orient2d(points[a], points[b], p) < 0:
+                w -= 1  # p right of the edge: the edge lies left of p
+        elif by <= py < ay:  # downward
+            if orient2d(points[a], points[b], p) > 0:
+                w += 1
+    return w
+
+
+def _ray_hit(base, d, a, b):
+    """Smallest s > 0 with base + s d on the closed segment ab, or None (all exact Fractions)."""
+    bx, by = base
+    dx, dy = d
+    ax, ay = Fraction(a[0]), Fraction(a[1])
+    ex, ey = Fraction(b[0]) - ax, Fraction(b[1]) - ay
+    denom = dx * ey - dy * ex
+    wx, wy = ax - bx, ay - by
+    if denom == 0:
+        if wx * dy - wy * dx != 0:
+            return None  # parallel lines
+        hits = []
+        for qx, qy in ((ax, ay), (ax + ex, ay + ey)):  # collinear: the endpoints ahead
+            s = ((qx - bx) * dx + (qy - by) * dy) / (dx * dx + dy * dy)
+            if s > 0:
+                hits.append(s)
+        return min(hits) if hits else None
+    s = (wx * ey - wy * ex) / denom
+    t = (wx * dy - wy * dx) / denom
+    return s if s > 0 and 0 <= t <= 1 else None
+
+
+def find_witness(bases, edges, points):
+    """A point near one of `bases`, on no edge, whose winding number is outside {0, 1}.
+
+    Around each base point, one probe goes into each sector between the edges through it, at
+    half the distance to the nearest other edge along the probe, so the probe lands in the face
+    that the sector opens into. Returns (point, winding) or None.
+    """
+    exact_points = [(Fraction(x), Fraction(y)) for x, y in points]
+    for base in bases:
+        base = (Fraction(base[0]), Fraction(base[1]))
+        directions = []
+        for a, b in edges:
+            pa, pb = exact_points[a], exact_points[b]
+            if orient2d(pa, pb, base) == 0 and (min(pa, pb) <= base <= max(pa, pb)):
+                for q in (pa, pb):
+                    if q != base:
+                        directions.append((q[0] - base[0], q[1] - base[1]))
+        probes = _sector_probes(directions)
+        for d in probes:
+            nearest = None
+            for a, b in edges:
+                s = _ray_hit(base, d, exact_points[a], exact_points[b])
+                if s is not None and not _ray_through_base(base, exact_points[a], exact_points[b]):
+                    nearest = s if nearest is None or s < nearest else nearest
+            t = Fraction(1) if nearest is None else nearest / 2
+            p = (base[0] + t * d[0], base[1] + t * d[1])
+            w = winding_number(p, edges, exact_points)
+            if w not in (0, 1):
+                return p, w
+    return None
+
+
+def _ray_through_base(base, a, b):
+    """True when the closed segment ab contains base (such edges bound the probe's sector)."""
+    return orient2d(a, b, base) == 0 and min(a, b) <= base <= max(a, b)
+
+
+def _sector_probes(directions):
+    """One direction strictly inside each sector between the given directions (or 4 if none)."""
+    if not directions:
+        return [(Fraction(1), Fraction(0)), (Fraction(0), Fraction(1)),
+                (Fraction(-1), Fraction(0)), (Fraction(0), Fraction(-1))]
+    origin = (Fraction(0), Fraction(0))
+    unique = []
+    for d in directions:
+        if not any(orient2d(origin, d, u) == 0 and _half(*d) == _half(*u) for u in unique):
+            unique.append(d)
+
+    def compare(p, q):
+        hp, hq = _half(*p), _half(*q)
+        if hp != hq:
+            return hp - hq
+        return -int(orient2d(origin, p, q))
+
+    unique.sort(key=functools.cmp_to_key(compare))
+    probes = []
+    for i, d1 in enumerate(unique):
+        d2 = unique[(i + 1) % len(unique)]
+        turn = orient2d(origin, d1, d2)
+        if len(unique) > 1 and turn > 0:
+            probes.append((d1[0] + d2[0], d1[1] + d2[1]))  # inside a convex sector
+        else:
+            probes.append((-d1[1], d1[0]))  # a sector of pi or more: turn d1 by 90 degrees
+    return probes
+
+
+# ---------------------------------------------------------------------------- the pipeline
+
+class _Rings:
+    """Input rings cleaned of repeated points and oriented: outer counter-clockwise, holes clockwise."""
+
+    def __init__(self, polygon):
+        self.points = []  # distinct points by id
+        self.representative = []
+        ids = {}
+        xs, ys = polygon.xs, polygon.ys
+        self.vertex_pid = []
+        for i in range(len(xs)):
+            key = (xs[i], ys[i])
+            pid = ids.get(key)
+            if pid is None:
+                pid = ids[key] = len(self.points)
+                self.points.append(key)
+                self.representative.append(i)
+            self.vertex_pid.append(pid)
+        self.edges = []  # (from pid, to pid)
+        self.edge_origin = []  # (ring, edge index within the ring as given)
+        for ring in range(polygon.ring_count):
+            start = polygon.ring_starts[ring]
+            order = self._clean(polygon.ring_range(ring))
+            if len(order) < 2:
+                continue
+            sign = ring_area_sign([xs[i] for i in order], [ys[i] for i in order])
+            want = 1 if polygon.is_outer[ring] else -1
+            steps = [(order[k], order[(k + 1) % len(order)]) for k in range(len(order))]
+            for i, j in steps:
+                a, b = self.vertex_pid[i], self.vertex_pid[j]
+                if sign == -want:
+                    a, b = b, a
+                self.edges.append((a, b))
+                self.edge_origin.append((ring, i - start))
+
+    def _clean(self, indices):
+        """Vertex indices of a ring without consecutive repeats or a repeated closing point."""
+        order = []
+        for i in indices:
+            if not order or self.vertex_pid[order[-1]] != self.vertex_pid[i]:
+                order.append(i)
+        while len(order) > 1 and self.vertex_pid[order[-1]] == self.vertex_pid[order[0]]:
+            order.pop()
+        return order
+
+
+def _bounding_box(points):
+    xs = [p[0] for p in points]
+    ys = [p[1] for p in points]
+    return min(xs), min(ys), max(xs), max(ys)
+
+
+def split_at_points(edges, points):
+    """Split every edge at the points lying in its open interior; return the pieces and their origins."""
+    if not edges:
+        return [], []
+    grid = Grid(*_bounding_box(points), len(points))
+    for pid, (x, y) in enumerate(points):
+        grid.add_point(pid, x, y)
+    pieces, origins = [], []
+    for k, (a, b) in enumerate(edges):
+        pa, pb = points[a], points[b]
+        inside = []
+        x0, x1 = (pa[0], pb[0]) if pa[0] <= pb[0] else (pb[0], pa[0])
+        y0, y1 = (pa[1], pb[1]) if pa[1] <= pb[1] else (pb[1], pa[1])
+        for pid in grid.query_box(x0, y0, x1, y1):
+            p = points[pid]
+            if x0 <= p[0] <= x1 and y0 <= p[1] <= y1 and pid != a and pid != b:
+                if orient2d(pa, pb, p) == 0:
+                    inside.append(pid)
+        if inside:
+            inside = sorted(set(inside), key=lambda pid: points[pid], reverse=pa > pb)
+            chain = [a] + inside + [b]
+            for u, v in zip(chain, chain[1:]):
+                pieces.append((u, v))
+                origins.append(k)
+        else:
+            pieces.append((a, b))
+            origins.append(k)
+    return pieces, origins
+
+
+def cancel_pieces(pieces):
+    """Net multiplicity of each undirected piece: {(u, v): m} with u < v, m != 0 (u -> v if m > 0)."""
+    net = {}
+    for a, b in pieces:
+        key, step = ((a, b), 1) if a < b else ((b, a), -1)
+        net[key] = net.get(key, 0) + step
+    return {key: m for key, m in net.items() if m}
+
+
+def find_crossing(edges, points):
+    """Return a pair of indices of edges that cross properly, or None."""
+    if len(edges) < 2:
+        return None
+    grid = Grid(*_bounding_box(points), len(edges))
+    for k, (a, b) in enumerate(edges):
+        pa, pb = points[a], points[b]
+        grid.add_box(k, min(pa[0], pb[0]), min(pa[1], pb[1]), max(pa[0], pb[0]), max(pa[1], pb[1]))
+    for bucket in grid.cells.values():
+        if len(bucket) < 2:
+            continue
+        for i in range(len(bucket)):
+            a, b = edges[bucket[i]]
+            pa, pb = points[a], points[b]
+            for j in range(i + 1, len(bucket)):
+                c, d = edges[bucket[j]]
+                if a == c or a == d or b == c or b == d:
+                    continue
+                pc, pd = points[c], points[d]
+                if (max(pa[0], pb[0]) < min(pc[0], pd[0]) or max(pc[0], pd[0]) < min(pa[0], pb[0])
+                        or max(pa[1], pb[1]) < min(pc[1], pd[1])
+                        or max(pc[1], pd[1]) < min(pa[1], pb[1])):
+                    continue
+                if segments_cross(pa, pb, pc, pd):
+                    return bucket[i], bucket[j]
+    return None
+
+
+def _edge_grid(edges, points):
+    grid = Grid(*_bounding_box(points), len(edges))
+    for k, (a, b) in enumerate(edges):
+        pa, pb = points[a], points[b]
+        grid.add_box(k, min(pa[0], pb[0]), min(pa[1], pb[1]), max(pa[0], pb[0]), max(pa[1], pb[1]))
+    return grid
+
+
+def winding_left_of(pid, edges, points, grid):
+    """Winding number of the directed edges just left of point `pid` (edges through it excluded).
+
+    Counts the edges that cross the horizontal line through the point strictly to its left, with
+    the usual half-open rule for endpoints on the line, using only the grid cells of its row.
+    """
+    p = points[pid]
+    px, py = p
+    seen = set()
+    w = 0
+    row = grid.row(py)
+    for _, bucket in grid.column_bucket_lists(row, grid.column(px), 0):
+        for k in bucket:
+            if k in seen:
+                continue
+            seen.add(k)
+            a, b = edges[k]
+            ay = points[a][1]
+            by = points[b][1]
+            if ay <= py < by:
+                if orient2d(points[a], points[b], p) < 0:
+                    w -= 1
+            elif by <= py < ay:
+                if orient2d(points[a], points[b], p) > 0:
+                    w += 1
+    return w
+
+
+def _components(edges, count):
+    """Union-find labels of point ids connected by edges."""
+    parent = list(range(count))
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    for a, b in edges:
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)
+    return [find(x) for x in range(count)]
+
+
+def build_boundary(polygon):
+    """Compute the oriented boundary of the region of `polygon` (a PolygonInput) under the strict rule.
+
+    Raises
+    ------
+    InvalidPolygonError
+        When the winding number is outside {0, 1} somewhere.
+    """
+    rings = _Rings(polygon)
+    points = rings.points
+    pieces, origins = split_at_points(rings.edges, points)
+    net = cancel_pieces(pieces)
+
+    def fail(reason, bases, edge_ids):
+        found = find_witness(bases, rings.edges, points)
+        if found is None:  # cannot happen: the checks above only fail where w leaves {0, 1}
+            raise AssertionError(f"no witness found for an ill-formed polygon ({reason})")
+        witness, w = found
+        origin = sorted({rings.edge_origin[k] for k in edge_ids})
+        raise InvalidPolygonError(reason, witness, w, rings=sorted({r for r, _ in origin}),
+                                  edges=origin)
+
+    for (u, v), m in net.items():
+        if abs(m) >= 2:
+            mid = ((Fraction(points[u][0]) + Fraction(points[v][0])) / 2,
+                   (Fraction(points[u][1]) + Fraction(points[v][1])) / 2)
+            fail("edges overlap in the same direction (rings overlap)", [mid],
+                 [origins[k] for k, (a, b) in enumerate(pieces) if {a, b} == {u, v}])
+    edges = [(u, v) if m > 0 else (v, u) for (u, v), m in sorted(net.items())]
+    crossing = find_crossing(edges, points)
+    if crossing is not None:
+        (a, b), (c, d) = edges[crossing[0]], edges[crossing[1]]
+        pa, pb, pc, pd = (tuple(map(Fraction, points[q])) for q in (a, b, c, d))
+        rx, ry = pb[0] - pa[0], pb[1] - pa[1]
+        sx, sy = pd[0] - pc[0], pd[1] - pc[1]
+        t = ((pc[0] - pa[0]) * sy - (pc[1] - pa[1]) * sx) / (rx * sy - ry * sx)
+        x = (pa[0] + t * rx, pa[1] + t * ry)
+        involved = [origins[k] for k, (p, q) in enumerate(pieces) if {p, q} in ({a, b}, {c, d})]
+        fail("edges cross", [x], involved)
+    outgoing = {}
+    incoming = {}
+    for a, b in edges:
+        outgoing.setdefault(a, []).append(b)
+        incoming.setdefault(b, []).append(a)
+    around = {}
+    for v in set(outgoing) | set(incoming):
+        outs = outgoing.get(v, [])
+        ins = incoming.get(v, [])
+        order = sort_around(v, outs + ins, points)
+        kinds = [n in outs for n in order]  # neighbours are distinct: no two edges overlap
+        if len(outs) != len(ins) or any(kinds[i] == kinds[i - 1] for i in range(len(kinds))):
+            fail("the boundary winds more than once around a vertex", [points[v]],
+                 [origins[k] for k, (a, b) in enumerate(pieces) if v in (a, b)])
+        around[v] = (order, kinds)
+    labels = _components(edges, len(points))
+    lowest = {}
+    for v in around:
+        r = labels[v]
+        if r not in lowest or points[v] < points[lowest[r]]:
+            lowest[r] = v
+    grid = _edge_grid(edges, points) if len(lowest) > 1 else None
+    for r, v in sorted(lowest.items()):
+        order, kinds = around[v]
+        # order starts at angle 0; the first edge counter-clockwise from the -x direction is the
+        # first one in the lower half-plane, or order[0] when none lies there.
+        p = points[v]
+        lower = [i for i, n in enumerate(order) if _half(points[n][0] - p[0], points[n][1] - p[1])]
+        first = lower[0] if lower else 0
+        w_left = winding_left_of(v, edges, points, grid) if grid is not None else 0
+        if w_left != (0 if kinds[first] else 1):
+            fail("a ring lies outside the outer ring or inside a hole, or rings overlap",
+                 [points[v]], [origins[k] for k, (a, b) in enumerate(pieces) if v in (a, b)])
+    return Boundary(points, rings.representative, trace_loops(edges, around))
+
+
+def trace_loops(edges, around):
+    """Loops of the region's boundary: from each edge u -> v, go on along the first edge clockwise at v."""
+    position = {}
+    for v, (order, _) in around.items():
+        for i, n in enumerate(order):
+            position[(v, n)] = i
+    unused = set(edges)
+    loops = []
+    for start in edges:
+        if start not in unused:
+            continue
+        loop = []
+        u, v = start
+        while (u, v) in unused:
+            unused.discard((u, v))
+            loop.append(u)
+            order, _ = around[v]
+            w = order[position[(v, u)] - 1]  # first neighbour clockwise from the ray v -> u
+            u, v = v, w
+        loops.append(loop)
+    return loops

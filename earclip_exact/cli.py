@@ -1,0 +1,49 @@
+"""The command line: ``earclip-exact COMMAND ...``; each command lives in its own ``cmd_*`` module.
+
+``main(argv) -> int`` so that tests call it directly. Exit codes: 0 success or valid, 1 a rejected
+polygon or an invalid triangulation, 2 unusable input or usage. No tracebacks for user errors.
+"""
+import argparse
+import importlib
+import sys
+
+from .errors import EarclipError, InputError, InvalidPolygonError
+
+COMMANDS = ("demo", "triangulate", "validate", "render")
+
+
+def build_parser():
+    """The argument parser with one sub-parser per command module."""
+    parser = argparse.ArgumentParser(
+        prog="earclip-exact",
+        description="Exact polygon triangulation, validation and rendering.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMANDS:
+        importlib.import_module(f"earclip_exact.cmd_{name}").add_parser(sub)
+    return parser
+
+
+def main(argv=None):
+    """Run the CLI on `argv` (default: ``sys.argv[1:]``) and return the exit code."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as stop:  # argparse has printed the usage message
+        return 0 if stop.code in (0, None) else 2
+    if not getattr(args, "command", None):
+        parser.print_help(sys.stderr)
+        return 2
+    try:
+        return args.run(args)
+    except InvalidPolygonError as exc:
+        print(f"earclip-exact {args.command}: {exc}", file=sys.stderr)
+        return 1
+    except (InputError, EarclipError) as exc:
+        print(f"earclip-exact {args.command}: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

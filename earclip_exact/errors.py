@@ -1,0 +1,64 @@
+"""The error types of earclip_exact: one base class, narrow subclasses carrying structured data."""
+
+
+class EarclipError(Exception):
+    """Base class of every error earclip_exact raises on purpose."""
+
+
+class InputError(EarclipError, ValueError):
+    """The input is unusable: not numbers, NaN or infinity, a wrong shape, an unknown option.
+
+    Attributes
+    ----------
+    where : str
+        What part of the input is wrong, e.g. ``"ring 1, vertex 3"``.
+    """
+
+    def __init__(self, message, where=None):
+        self.where = where
+        super().__init__(f"{where}: {message}" if where else message)
+
+
+class InvalidPolygonError(EarclipError, ValueError):
+    """The rings are readable but do not define a region under the strict rule (w in {0, 1}).
+
+    Attributes
+    ----------
+    witness : tuple of fractions.Fraction
+        An exact point, on no edge of any ring, whose winding number is outside {0, 1}.
+    winding : int
+        The winding number of the oriented rings at ``witness``.
+    rings : tuple of int
+        Indices (in input order) of the rings whose edges cause it.
+    edges : tuple of (int, int)
+        ``(ring, edge)`` pairs, edge ``j`` of a ring running from its vertex ``j`` to ``j + 1``.
+    reason : str
+        A short statement of the cause ("edges cross", "hole outside the outer ring", ...).
+    """
+
+    def __init__(self, reason, witness, winding, rings=(), edges=()):
+        self.reason = reason
+        self.witness = witness
+        self.winding = winding
+        self.rings = tuple(rings)
+        self.edges = tuple(edges)
+        wx, wy = witness
+        super().__init__(
+            f"not a well-formed polygon: {reason}; winding number {winding} at the point "
+            f"({wx}, {wy}) (~({float(wx):.17g}, {float(wy):.17g}))"
+            + (f"; rings {list(self.rings)}" if self.rings else "")
+            + (f"; edges (ring, edge) {list(self.edges)[:6]}" if self.edges else ""))
+
+
+class TriangulationDefectError(EarclipError, ValueError):
+    """Raised by ``check_triangulation`` on the first defect of a triangulation.
+
+    Attributes
+    ----------
+    defect : object
+        The defect found (a ``validate.Defect``).
+    """
+
+    def __init__(self, defect):
+        self.defect = defect
+        super().__init__(str(defect))

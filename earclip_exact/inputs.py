@@ -1,0 +1,175 @@
+"""Reading polygon input into exact coordinates: shapes, numbers and roles, checked before any geometry.
+
+A polygon is a list of rings (the first the outer boundary, the rest holes), a GeoJSON Polygon or
+MultiPolygon mapping, or any object with ``__geo_interface__``. Every coordinate must be a finite
+real; it is kept as the exact Python number it is (float, int or Fraction), never rounded.
+"""
+import math
+import numbers
+from fractions import Fraction
+
+import numpy as np
+
+from .errors import InputError
+
+
+class PolygonInput:
+    """Rings as flat coordinate lists, with the role of each ring.
+
+    Attributes
+    ----------
+    xs, ys : list
+        Coordinates of every input vertex, in input order (closing points and duplicates kept).
+    ring_starts : list of int
+        Index of each ring's first vertex in ``xs``; ``ring_starts[-1]`` is the vertex count.
+    is_outer : list of bool
+        For each ring, True when it is the outer boundary of its polygon.
+    """
+
+    def __init__(self, xs, ys, ring_starts, is_outer):
+        self.xs = xs
+        self.ys = ys
+        self.ring_starts = ring_starts
+        self.is_outer = is_outer
+
+    @property
+    def ring_count(self):
+        return len(self.ring_starts) - 1
+
+    def ring_range(self, ring):
+        return range(self.ring_starts[ring], self.ring_starts[ring + 1])
+
+
+def _check_number(value, where):
+    """Return value as an exact Python number (float, int or Fraction), or raise InputError."""
+    kind = type(value)
+    if kind is float:
+        if math.isfinite(value):
+            return value
+        raise InputError(f"coordinate {value!r} is not finite", where)
+    if kind is int:
+        return value
+    if kind is bool or not isinstance(value, numbers.Real):
+        if isinstance(value, np.generic) and np.issubdtype(type(value), np.number) \
+                and not np.issubdtype(type(value), np.complexfloating):
+            return _check_number(value.item() if value.dtype.itemsize <= 8 else Fraction(*value.as_integer_ratio()), where)
+        raise InputError(f"coordinate {value!r} is not a real number", where)
+    if isinstance(value, numbers.Integral):
+        return int(value)
+    if isinstance(value, float):
+        return _check_number(float(value), where)
+    if isinstance(value, Fraction):
+        return value
+    try:
+        numerator, denominator = value.as_integer_ratio()
+    except (AttributeError, OverflowError, ValueError):
+        raise InputError(f"coordinate {value!r} is not a finite real number", where) from None
+    return Fraction(int(numerator), int(denominator))
+
+
+def _ring_from_array(array, where, dims):
+    """Coordinates of a ring given as a numpy array of shape (n, 2) (or (n, >=2) with dims='geojson')."""
+    if array.ndim != 2 or (array.shape[1] != 2 and not (dims == "geojson" and array.shape[1] >= 2)):
+        if array.size == 0:
+            return [], []
+        raise InputError(f"a ring must have shape (n, 2), got {array.shape}", where)
+    if array.dtype.kind == "f" and array.dtype.itemsize <= 8:
+        values = array[:, :2].astype(np.float64)
+        bad = ~np.isfinite(values).all(axis=1)
+        if bad.any():
+            row = int(np.flatnonzero(bad)[0])
+            raise InputError(f"vertex {row} has a coordinate that is not finite: {array[row].tolist()}", where)
+        return values[:, 0].tolist(), values[:, 1].tolist()
+    if array.dtype.kind in "iu":
+        return [int(v) for v in array[:, 0].tolist()], [int(v) for v in array[:, 1].tolist()]
+    if array.dtype.kind == "b" or array.dtype.kind not in "Of":
+        raise InputError(f"ring coordinates have dtype {array.dtype}; expected real numbers", where)
+    xs, ys = [], []
+    for i, row in enumerate(array):
+        xs.append(_check_number(row[0], f"{where}, vertex {i}"))
+        ys.append(_check_number(row[1], f"{where}, vertex {i}"))
+    return xs, ys
+
+
+def _ring_from_sequence(ring, where, dims):
+    """Coordinates of a ring given as a sequence of (x, y) pairs."""
+    xs, ys = [], []
+    for i, point in enumerate(ring):
+        if isinstance(point, (str, bytes)) or not hasattr(point, "__len__"):
+            raise InputError(f"a vertex must be a pair (x, y), got {point!r}", f"{where}, vertex {i}")
+        if len(point) != 2 and not (dims == "geojson" and len(point) >= 2):
+            raise InputError(f"a vertex must have 2 coordinates, got {len(point)}: {list(point)!r}",
+                             f"{where}, vertex {i}")
+        xs.append(_check_number(point[0], f"{where}, vertex {i}"))
+        ys.append(_check_number(point[1], f"{where}, vertex {i}"))
+    return xs, ys
+
+
+def _read_ring(ring, where, dims):
+    if isinstance(ring, np.ndarray):
+        return _ring_from_array(ring, where, dims)
+    if isinstance(ring, (str, bytes, dict)) or not hasattr(ring, "__iter__"):
+        raise InputError(f"a ring must be a sequence of (x, y) points, got {type(ring).__name__}", where)
+    ring = list(ring)
+    if ring and all(type(p) is list and len(p) == 2 and type(p[0]) is float and type(p[1]) is float
+                    for p in ring):
+        array = np.array(ring, dtype=np.float64)
+        bad = ~np.isfinite(array).all(axis=1)
+        if bad.any():
+            row = int(np.flatnonzero(bad)[0])
+            raise InputError(f"vertex {row} has a coordinate that is not finite: {ring[row]!r}", where)
+        return array[:, 0].tolist(), array[:, 1].tolist()
+    return _ring_from_sequence(ring, where, dims)
+
+
+def _geojson_polygons(obj):
+    """The polygons of a GeoJSON-like object, as a list of lists of rings; None if not GeoJSON."""
+    if hasattr(obj, "__geo_interface__"):
+        obj = obj.__geo_interface__
+    if not isinstance(obj, dict):
+        return None
+    kind = obj.get("type")
+    if kind == "Feature":
+        return _geojson_polygons(obj.get("geometry"))
+    coordinates = obj.get("coordinates")
+    if kind == "Polygon":
+        return [coordinates if coordinates is not None else []]
+    if kind == "MultiPolygon":
+        return list(coordinates if coordinates is not None else [])
+    raise InputError(f"GeoJSON geometry of type {kind!r}; expected Polygon or MultiPolygon")
+
+
+def read_polygon(polygon):
+    """Check `polygon` and return it as a PolygonInput; raise InputError naming what is wrong.
+
+    Examples
+    --------
+    >>> p = read_polygon([[(0, 0), (4, 0), (4, 4)], [[1, 1], [2, 1], [2, 2]]])
+    >>> p.ring_starts, p.is_outer
+    ([0, 3, 6], [True, False])
+    >>> read_polygon([[(0, 0), (float("nan"), 0), (1, 1)]])
+    Traceback (most recent call last):
+    ...
+    earclip_exact.errors.InputError: ring 0, vertex 1: coordinate nan is not finite
+    """
+    polygons = _geojson_polygons(polygon)
+    dims = "geojson" if polygons is not None else "plain"
+    if polygons is None:
+        if isinstance(polygon, np.ndarray) and polygon.ndim == 2:
+            raise InputError("expected a list of rings; got one (n, 2) array (wrap it in a list)")
+        if isinstance(polygon, (str, bytes)) or not hasattr(polygon, "__iter__"):
+            raise InputError(f"expected a list of rings, got {type(polygon).__name__}")
+        polygons = [list(polygon)]
+    xs, ys, starts, is_outer = [], [], [0], []
+    ring_index = 0
+    for rings in polygons:
+        if isinstance(rings, (str, bytes)) or not hasattr(rings, "__iter__"):
+            raise InputError(f"a polygon must be a list of rings, got {type(rings).__name__}")
+        for k, ring in enumerate(rings):
+            rx, ry = _read_ring(ring, f"ring {ring_index}", dims)
+            xs.extend(rx)
+            ys.extend(ry)
+            starts.append(len(xs))
+            is_outer.append(k == 0)
+            ring_index += 1
+    return PolygonInput(xs, ys, starts, is_outer)

@@ -1,0 +1,317 @@
+"""The validator's geometric tests: orientations, overlaps, winding numbers, crossings of the rings.
+
+Every decision is an exact predicate (``predicates.orient2d`` and its batch form) or exact rational
+arithmetic. Floats are used only to pick candidates, through closed bounding boxes: rounding to
+nearest is monotone, so a box test on rounded coordinates never drops a true candidate.
+
+Winding numbers and coverage are asked at a symbolically perturbed point ``m + e*n + e**2*d``
+(e infinitely small, n and d independent): such a point lies on no segment, so every answer is
+a plain integer, and it is the value just beside ``m`` on the side n points to.
+"""
+from fractions import Fraction
+import math
+
+import numpy as np
+
+from predicates import intersection_point, orient2d, orient2d_batch
+
+_DEKKER_SPLITTER = 134217729.0  # 2**27 + 1
+_SAFE_LOW, _SAFE_HIGH = 2.0 ** -400, 2.0 ** 400  # where two_product is exact and fsum cannot underflow
+
+
+def orient_rows(problem, i, j, k):
+    """orient2d of the point triples (i[r], j[r], k[r]) of the problem, as int8 signs."""
+    if len(i) == 0:
+        return np.zeros(0, dtype=np.int8)
+    if problem.float_exact:
+        xy = problem.xy
+        return orient2d_batch(xy[i], xy[j], xy[k])
+    pts = problem.fractions
+    return np.array([orient2d(pts[a], pts[b], pts[c]) for a, b, c in zip(i.tolist(), j.tolist(), k.tolist())],
+                    dtype=np.int8)
+
+
+def ring_orientation(problem, ids):
+    """Sign of the exact signed area of a ring (+1 counter-clockwise, -1 clockwise, 0 zero area)."""
+    if len(ids) < 3:
+        return 0
+    if problem.float_exact:
+        xy = problem.xy[ids]
+        mags = np.abs(xy[xy != 0])
+        if mags.size == 0:
+            return 0
+        if mags.min() >= _SAFE_LOW and mags.max() <= _SAFE_HIGH:
+            x, y = xy[:, 0], xy[:, 1]
+            p1, e1 = two_product(x, np.roll(y, -1))
+            p2, e2 = two_product(np.roll(x, -1), y)
+            total = math.fsum(np.concatenate([p1, e1, -p2, -e2]).tolist())
+            return (total > 0) - (total < 0)
+    pts = [problem.exact_point(i) for i in ids.tolist()]
+    total = sum(p[0] * q[1] - p[1] * q[0] for p, q in zip(pts, pts[1:] + pts[:1]))
+    return (total > 0) - (total < 0)
+
+
+def two_product(a, b):
+    """Dekker's exact product: a * b == p + e exactly for float arrays within the safe range."""
+    p = a * b
+    c = _DEKKER_SPLITTER * a
+    ah = c - (c - a)
+    al = a - ah
+    c = _DEKKER_SPLITTER * b
+    bh = c - (c - b)
+    bl = b - bh
+    e = al * bl - (((p - ah * bh) - al * bh) - ah * bl)
+    return p, e
+
+
+def boxes(xy, *corner_ids):
+    """Closed bounding boxes (xmin, xmax, ymin, ymax) of the polygons whose corners are the given id arrays."""
+    xs = np.stack([xy[c, 0] for c in corner_ids])
+    ys = np.stack([xy[c, 1] for c in corner_ids])
+    return xs.min(axis=0), xs.max(axis=0), ys.min(axis=0), ys.max(axis=0)
+
+
+def box_pairs(box, strict):
+    """Index pairs (i, j), i != j, whose boxes meet: in their interiors when `strict`, else as closed boxes."""
+    xmin, xmax, ymin, ymax = box
+    order = np.argsort(xmin, kind="stable")
+    xs = xmin[order]
+    hi = np.searchsorted(xs, xmax[order], side="left" if strict else "right")
+    start = np.arange(len(xs)) + 1
+    counts = np.maximum(hi - start, 0)
+    total = int(counts.sum())
+    if total == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    first = np.repeat(np.arange(len(xs)), counts)
+    offsets = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
+    second = first + 1 + offsets
+    i, j = order[first], order[second]
+    if strict:
+        keep = (ymin[i] < ymax[j]) & (ymin[j] < ymax[i]) & (xmin[j] < xmax[i]) & (xmin[i] < xmax[j])
+    else:
+        keep = (ymin[i] <= ymax[j]) & (ymin[j] <= ymax[i])
+    return i[keep], j[keep]
+
+
+def overlapping_pairs(problem, tri):
+    """Pairs of non-degenerate triangles (given counter-clockwise, rows of `tri`) whose interiors meet.
+
+    Separating-axis test, exact: the interiors of two convex polygons are disjoint exactly when one
+    of them lies in the closed outer half-plane of an edge of the other (the edges of their
+    Minkowski difference are translates of their edges).
+    """
+    if len(tri) < 2:
+        return np.zeros((0, 2), dtype=np.int64)
+    box = boxes(problem.xy, tri[:, 0], tri[:, 1], tri[:, 2])
+    i, j = box_pairs(box, strict=problem.float_exact)
+    separated = np.zeros(len(i), dtype=bool)
+    for first, second in ((i, j), (j, i)):
+        for k in range(3):
+            a, b = tri[first, k], tri[first, (k + 1) % 3]
+            outside = np.ones(len(i), dtype=bool)
+            for c in range(3):
+                undecided = np.flatnonzero(outside & ~separated)
+                if len(undecided) == 0:
+                    break
+                o = orient_rows(problem, a[undecided], b[undecided], tri[second[undecided], c])
+                outside[undecided[o > 0]] = False
+            separated |= outside
+    return np.stack([i[~separated], j[~separated]], axis=1)
+
+
+def lexsign(*values):
+    """Sign of the first nonzero value (the sign of a polynomial in an infinitesimal)."""
+    for v in values:
+        if v:
+            return 1 if v > 0 else -1
+    return 0
+
+
+def cross(u, v):
+    return u[0] * v[1] - u[1] * v[0]
+
+
+def side_of_edge(a, b, point):
+    """orient2d(a, b, P) for the perturbed point P = (m, n, d): never zero when a != b."""
+    m, n, d = point
+    o = int(orient2d(a, b, m))
+    if o:
+        return o
+    e = (Fraction(b[0]) - Fraction(a[0]), Fraction(b[1]) - Fraction(a[1]))
+    return lexsign(cross(e, n), cross(e, d))
+
+
+def coverage_at(problem, tri, signs, box, point):
+    """Sum over triangles of their orientation sign times [P inside]: the winding number of their edges at P."""
+    m = point[0]
+    mx, my = float(m[0]), float(m[1])
+    xmin, xmax, ymin, ymax = box
+    total = 0
+    for t in np.flatnonzero((xmin <= mx) & (mx <= xmax) & (ymin <= my) & (my <= ymax)).tolist():
+        s = int(signs[t])
+        if s == 0:
+            continue
+        corners = [problem.scalar_point(v) for v in tri[t].tolist()]
+        if all(side_of_edge(corners[k], corners[(k + 1) % 3], point) == s for k in range(3)):
+            total += s
+    return total
+
+
+def winding_at(problem, edges, box, point):
+    """Winding number at the perturbed point P of the directed edges (u, v), by a ray towards +x."""
+    m, n, d = point
+    mx, my = float(m[0]), float(m[1])
+    xmin, xmax, ymin, ymax = box
+    u, v = edges
+    total = 0
+    for k in np.flatnonzero((ymin <= my) & (my <= ymax) & (xmax >= mx)).tolist():
+        a, b = problem.scalar_point(int(u[k])), problem.scalar_point(int(v[k]))
+        sa = lexsign(a[1] - m[1], -n[1], -d[1])
+        sb = lexsign(b[1] - m[1], -n[1], -d[1])
+        if sa < 0 < sb and side_of_edge(a, b, point) > 0:
+            total += 1
+        elif sb < 0 < sa and side_of_edge(a, b, point) < 0:
+            total -= 1
+    return total
+
+
+def beside(p, q, side):
+    """The perturbed point just beside the midpoint of segment pq: on its left for side=+1, right for -1."""
+    m = ((p[0] + q[0]) / 2, (p[1] + q[1]) / 2)
+    d = (q[0] - p[0], q[1] - p[1])
+    return m, (-d[1] * side, d[0] * side), d
+
+
+def centroid_point(problem, corners):
+    """The perturbed point at the centroid of a triangle (directions +x, then +y)."""
+    pts = [problem.exact_point(v) for v in corners]
+    m = (sum(p[0] for p in pts) / 3, sum(p[1] for p in pts) / 3)
+    return m, (Fraction(1), Fraction(0)), (Fraction(0), Fraction(1))
+
+
+def find_ill_formed(problem, edges):
+    """Look for a point where the winding number of the oriented boundary is outside {0, 1}.
+
+    Returns None when w is 0 or 1 everywhere, else (witness, winding): an exact point on no edge.
+    The edges are split at every crossing and at every vertex lying inside another edge; equal
+    pieces are merged, pieces of multiplicity 0 dropped. w is asked once on the left of each chain
+    of pieces through vertices of degree 2 (both sides of such a chain bound the same two faces),
+    and w on the right is w on the left minus the multiplicity.
+    """
+    u, v = edges
+    if len(u) == 0:
+        return None
+    box = boxes(problem.xy, u, v)
+    pieces = split_into_pieces(problem, u, v, box)
+    for p, q, mult in walk_chains(pieces):
+        left = winding_at(problem, edges, box, beside(p, q, 1))
+        for side, w in ((1, left), (-1, left - mult)):
+            if w not in (0, 1):
+                return witness_beside(problem, edges, p, q, side), w
+    return None
+
+
+def split_into_pieces(problem, u, v, box):
+    """Split the directed edges at crossings and at vertices inside them; merge equal pieces.
+
+    Returns a dict {(p, q): multiplicity} over exact points p < q, nonzero multiplicities only.
+    """
+    i, j = box_pairs(box, strict=False)
+    a, b, c, d = u[i], v[i], u[j], v[j]
+    o1, o2 = orient_rows(problem, a, b, c), orient_rows(problem, a, b, d)
+    o3, o4 = orient_rows(problem, c, d, a), orient_rows(problem, c, d, b)
+    meet = ~((o1 * o2 > 0) | (o3 * o4 > 0))
+    crossing = meet & (o1 * o2 < 0) & (o3 * o4 < 0)
+    z_c = (o1 == 0) & (c != a) & (c != b)
+    z_d = (o2 == 0) & (d != a) & (d != b)
+    z_a = (o3 == 0) & (a != c) & (a != d)
+    z_b = (o4 == 0) & (b != c) & (b != d)
+    splits = {}
+    ex = problem.exact_point
+    for r in np.flatnonzero(meet & (z_a | z_b | z_c | z_d)).tolist():
+        for point_id, edge, zero in ((c[r], i[r], z_c[r]), (d[r], i[r], z_d[r]),
+                                     (a[r], j[r], z_a[r]), (b[r], j[r], z_b[r])):
+            if zero and strictly_between(ex(point_id), ex(u[edge]), ex(v[edge])):
+                splits.setdefault(int(edge), set()).add(ex(point_id))
+    for r in np.flatnonzero(crossing).tolist():
+        x = intersection_point(ex(a[r]), ex(b[r]), ex(c[r]), ex(d[r]))
+        splits.setdefault(int(i[r]), set()).add(x)
+        splits.setdefault(int(j[r]), set()).add(x)
+    pieces = {}
+    for k in range(len(u)):
+        p, q = ex(u[k]), ex(v[k])
+        inner = sorted(splits.get(k, ()), reverse=q < p)
+        chain = [p] + inner + [q]
+        for s, t in zip(chain, chain[1:]):
+            key, sign = ((s, t), 1) if s < t else ((t, s), -1)
+            pieces[key] = pieces.get(key, 0) + sign
+    return {key: mult for key, mult in pieces.items() if mult}
+
+
+def strictly_between(p, a, b):
+    """For p collinear with a and b: True when p lies in the open segment ab."""
+    return min(a, b) < p < max(a, b)
+
+
+def walk_chains(pieces):
+    """Yield one directed piece (p, q, multiplicity > 0) per chain of pieces joined at degree-2 vertices."""
+    directed = [(p, q, m) if m > 0 else (q, p, -m) for (p, q), m in pieces.items()]
+    degree, outgoing = {}, {}
+    for k, (p, q, _) in enumerate(directed):
+        degree[p] = degree.get(p, 0) + 1
+        degree[q] = degree.get(q, 0) + 1
+        outgoing.setdefault(p, []).append(k)
+    seen = [False] * len(directed)
+    for k in range(len(directed)):
+        if seen[k]:
+            continue
+        yield directed[k]
+        step = k
+        while not seen[step]:
+            seen[step] = True
+            head = directed[step][1]
+            if degree[head] != 2:
+                break
+            step = outgoing[head][0]
+
+
+def witness_beside(problem, edges, p, q, side):
+    """An exact point on no edge, beside the midpoint of piece pq on the given side, with the same w."""
+    m, n, _ = beside(p, q, side)
+    best = None
+    u, v = edges
+    for a_id, b_id in zip(u.tolist(), v.tolist()):
+        a, b = problem.exact_point(a_id), problem.exact_point(b_id)
+        e = (b[0] - a[0], b[1] - a[1])
+        denom = cross(n, e)
+        if denom == 0:
+            continue
+        am = (a[0] - m[0], a[1] - m[1])
+        t = cross(am, e) / denom
+        s = cross(am, n) / denom
+        if t > 0 and 0 <= s <= 1 and (best is None or t < best):
+            best = t
+    step = best / 2 if best is not None else Fraction(1)
+    return m[0] + step * n[0], m[1] + step * n[1]
+
+
+def points_inside_edges(problem, point_ids, edge_u, edge_v):
+    """(point id, edge index) for each point lying in the open interior of an edge (u, v)."""
+    found = []
+    if len(point_ids) == 0 or len(edge_u) == 0:
+        return found
+    xmin, xmax, ymin, ymax = boxes(problem.xy, edge_u, edge_v)
+    chunk = max(1, 2_000_000 // len(edge_u))
+    for start in range(0, len(point_ids), chunk):
+        ids = point_ids[start:start + chunk]
+        px, py = problem.xy[ids, 0][:, None], problem.xy[ids, 1][:, None]
+        rows, cols = np.nonzero((xmin <= px) & (px <= xmax) & (ymin <= py) & (py <= ymax))
+        if len(rows) == 0:
+            continue
+        pid = ids[rows]
+        on_line = orient_rows(problem, edge_u[cols], edge_v[cols], pid) == 0
+        for p, e in zip(pid[on_line].tolist(), cols[on_line].tolist()):
+            if p != edge_u[e] and p != edge_v[e] and strictly_between(
+                    problem.exact_point(p), problem.exact_point(edge_u[e]), problem.exact_point(edge_v[e])):
+                found.append((p, e))
+    return found

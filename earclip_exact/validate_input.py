@@ -1,0 +1,255 @@
+"""Reading the validator's input: rings and triangles in any accepted form, checked and numbered.
+
+Everything here is bookkeeping and exact equality of coordinates; no geometric decision is made.
+The result is a ``Problem``: one table of distinct points (input points first, then points the
+triangles bring in), the rings as rows of that table, and the triangles as (m, 3) point ids.
+"""
+from dataclasses import dataclass
+from fractions import Fraction
+import numbers
+
+import numpy as np
+
+from predicates import PredicateInputError, to_fraction
+
+from .errors import InputError
+
+_FLOAT_EXACT_INT = 2 ** 53  # every integer of smaller magnitude is exact in float64
+
+
+@dataclass
+class Coordinates:
+    """Coordinates read from the input: float64 rows, plus exact Fractions when floats cannot hold them."""
+
+    xy: np.ndarray          # (n, 2) float64; exact unless ``exact`` is given, then rounded to nearest
+    exact: list = None      # list of (Fraction, Fraction) when some value is not a float64
+
+
+@dataclass
+class Problem:
+    """The validator's input, numbered.
+
+    ``xy`` holds every distinct point once: exact coordinates when ``float_exact``, otherwise the
+    nearest floats (used only for conservative bounding boxes; rounding to nearest is monotone) and
+    ``fractions`` holds the exact values.
+    """
+
+    xy: np.ndarray              # (N, 2) float64 per distinct point
+    fractions: list             # exact points, (Fraction, Fraction), or None when float_exact
+    float_exact: bool
+    is_input: np.ndarray        # (N,) bool: the point is an input vertex
+    first_row: np.ndarray       # (N,) int64: first input row of the point, -1 for new points
+    rings: list                 # per ring: int64 array of point ids, closing repeat removed
+    triangles: np.ndarray       # (m, 3) int64 point ids
+
+    def exact_point(self, i):
+        """Point i as a pair of Fractions."""
+        if self.fractions is not None:
+            return self.fractions[i]
+        x, y = self.xy[i]
+        return Fraction(float(x)), Fraction(float(y))
+
+    def scalar_point(self, i):
+        """Point i as a pair of exact Python numbers (floats when they are exact), for predicates."""
+        if self.fractions is not None:
+            return self.fractions[i]
+        x, y = self.xy[i]
+        return float(x), float(y)
+
+
+def read_coordinates(obj, where):
+    """Return the (n, 2) points of `obj` (a list of [x, y] or an array) as Coordinates, or raise InputError."""
+    raw = obj
+    if not isinstance(raw, np.ndarray):
+        if not isinstance(raw, (list, tuple)):
+            raise InputError(f"expected a list of [x, y] points, got {type(obj).__name__}", where)
+        if len(raw) == 0:
+            return Coordinates(np.zeros((0, 2)))
+        try:
+            raw = np.asarray(raw)
+        except (ValueError, TypeError):
+            raw = np.asarray(obj, dtype=object) if _is_rectangular(obj) else None
+            if raw is None:
+                raise InputError("ragged: every point must be a pair [x, y]", where) from None
+    if raw.size == 0 and raw.ndim <= 2:
+        return Coordinates(np.zeros((0, 2)))
+    if raw.ndim != 2 or raw.shape[1] != 2:
+        raise InputError(f"expected points of shape (n, 2), got shape {raw.shape}", where)
+    kind = raw.dtype.kind
+    if kind == "f":
+        xy = raw.astype(np.float64)
+        _check_finite(xy, where)
+        if raw.dtype != np.float64 or not isinstance(obj, (list, tuple)):
+            return Coordinates(xy)
+        if not (np.abs(xy) >= _FLOAT_EXACT_INT).any():
+            return Coordinates(xy)  # a list of numbers: ints below 2**53 became floats exactly
+        return read_exact(obj, where)
+    if kind in "iu":
+        xy = raw.astype(np.float64)
+        if (np.abs(raw) < _FLOAT_EXACT_INT).all():
+            return Coordinates(xy)
+        return read_exact(raw.tolist(), where)
+    if kind == "O":
+        return read_exact(raw.tolist(), where)
+    raise InputError(f"coordinates of type {raw.dtype} are not numbers", where)
+
+
+def _is_rectangular(obj):
+    return all(isinstance(p, (list, tuple, np.ndarray)) and len(p) == 2 for p in obj)
+
+
+def _check_finite(xy, where):
+    bad = ~np.isfinite(xy).all(axis=1)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise InputError("NaN or infinite coordinate", f"{where}, vertex {i}")
+
+
+def read_exact(points, where):
+    """Read points one by one into Fractions (the slow path: Fractions, big integers, mixed types)."""
+    exact = []
+    for i, p in enumerate(points):
+        try:
+            x, y = p
+        except (TypeError, ValueError):
+            raise InputError(f"a point must be a pair [x, y], got {p!r}", f"{where}, vertex {i}") from None
+        exact.append((_read_number(x, where, i), _read_number(y, where, i)))
+    xy = np.array([(float(x), float(y)) for x, y in exact], dtype=np.float64).reshape(-1, 2)
+    if all(float(x) == x and float(y) == y for x, y in exact):
+        return Coordinates(xy)
+    return Coordinates(xy, exact)
+
+
+def _read_number(value, where, i):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise InputError(f"coordinate {value!r} is not a real number", f"{where}, vertex {i}")
+    try:
+        exact = to_fraction(value)
+    except PredicateInputError:
+        raise InputError(f"coordinate {value!r} is NaN or infinite", f"{where}, vertex {i}") from None
+    if abs(exact) > 2.0 ** 1000:
+        raise InputError(f"coordinate {value!r} is too large (more than 2**1000)", f"{where}, vertex {i}")
+    return exact
+
+
+def read_rings(rings):
+    """Return the rings as a list of Coordinates; raise InputError on anything that is not rings."""
+    if isinstance(rings, np.ndarray) and rings.ndim == 2:
+        rings = [rings]
+    if not isinstance(rings, (list, tuple, np.ndarray)):
+        raise InputError(f"expected a list of rings, got {type(rings).__name__}", "rings")
+    return [read_coordinates(ring, f"ring {k}") for k, ring in enumerate(rings)]
+
+
+def read_triangles(triangles, n_vertices, where="triangles"):
+    """Return ('indices', (m, 3) int64) or ('coordinates', Coordinates of 3m points).
+
+    Accepts (m, 3) indices, a flat index list of length 3m, or (m, 3, 2) coordinates.
+    """
+    if triangles is None:
+        return "indices", np.zeros((0, 3), dtype=np.int64)
+    try:
+        raw = np.asarray(triangles)
+    except (ValueError, TypeError):
+        raw = _coordinate_triples(triangles, where)
+    if raw.size == 0:
+        return "indices", np.zeros((0, 3), dtype=np.int64)
+    if raw.ndim == 3 and raw.shape[1:] == (3, 2):
+        return "coordinates", read_coordinates(list(raw.reshape(-1, 2)) if raw.dtype.kind == "O"
+                                               else raw.reshape(-1, 2), where)
+    if raw.ndim == 1:
+        if len(raw) % 3:
+            raise InputError(f"a flat index list must have a multiple of 3 entries, got {len(raw)}", where)
+        raw = raw.reshape(-1, 3)
+    if raw.ndim != 2 or raw.shape[1] != 3:
+        raise InputError(f"expected (m, 3) indices, a flat index list or (m, 3, 2) coordinates, "
+                         f"got shape {raw.shape}", where)
+    if raw.dtype.kind not in "iu" or raw.dtype == np.bool_:
+        if raw.dtype.kind == "O" and all(isinstance(v, int) and not isinstance(v, bool)
+                                         for v in raw.reshape(-1).tolist()):
+            raw = np.array(raw.tolist(), dtype=object)
+        else:
+            raise InputError(f"triangle indices must be integers, got {raw.dtype} values", where)
+    bad = [(i, v) for i, v in enumerate(raw.reshape(-1).tolist()) if not 0 <= v < n_vertices] \
+        if raw.dtype.kind == "O" or (raw.min() < 0 or raw.max() >= n_vertices) else []
+    if bad:
+        i, v = bad[0]
+        raise InputError(f"index {v} out of range: there are {n_vertices} vertices",
+                         f"{where}, triangle {i // 3}")
+    return "indices", raw.astype(np.int64)
+
+
+def _coordinate_triples(triangles, where):
+    try:
+        out = np.empty((len(triangles), 3, 2), dtype=object)
+        for i, tri in enumerate(triangles):
+            if len(tri) != 3:
+                raise ValueError
+            for j, p in enumerate(tri):
+                if len(p) != 2:
+                    raise ValueError
+                out[i, j] = tuple(p)
+        return out
+    except (TypeError, ValueError):
+        raise InputError("ragged triangles: expected (m, 3) indices, a flat index list or "
+                         "(m, 3, 2) coordinates", where) from None
+
+
+def build_problem(rings, triangles, vertices=None):
+    """Read and number the whole input: see the module docstring."""
+    ring_coords = read_rings(rings)
+    sizes = [len(c.xy) for c in ring_coords]
+    n_rows = sum(sizes)
+    extra = None
+    if vertices is not None:
+        extra = read_coordinates(vertices, "vertices")
+        form, tri = read_triangles(triangles, len(extra.xy))
+        if form == "coordinates":
+            raise InputError("with `vertices`, triangles must be indices, not coordinates", "triangles")
+    else:
+        form, tri = read_triangles(triangles, n_rows)
+        if form == "coordinates":
+            extra, tri = tri, np.arange(len(tri.xy), dtype=np.int64).reshape(-1, 3)
+    parts = ring_coords + ([extra] if extra is not None else [])
+    all_xy = np.concatenate([c.xy for c in parts]) if parts else np.zeros((0, 2))
+    exact = None
+    if any(c.exact is not None for c in parts):
+        exact = []
+        for c in parts:
+            exact.extend(c.exact if c.exact is not None else
+                         [(Fraction(float(x)), Fraction(float(y))) for x, y in c.xy])
+    row_ids, uxy, ufrac = number_points(all_xy, exact)
+    is_input = np.zeros(len(uxy), dtype=bool)
+    is_input[row_ids[:n_rows]] = True
+    first_row = np.full(len(uxy), -1, dtype=np.int64)
+    first_row[row_ids[:n_rows][::-1]] = np.arange(n_rows - 1, -1, -1, dtype=np.int64)
+    ring_ids, start = [], 0
+    for size in sizes:
+        ids = row_ids[start:start + size]
+        if size > 1 and ids[0] == ids[-1]:
+            ids = ids[:-1]
+        ring_ids.append(ids)
+        start += size
+    tri_ids = row_ids[n_rows + tri] if extra is not None else row_ids[tri]
+    return Problem(uxy, ufrac, ufrac is None, is_input, first_row, ring_ids,
+                   tri_ids.reshape(-1, 3))
+
+
+def number_points(xy, exact):
+    """Give each distinct point an id (exact equality); return (row ids, distinct xy, distinct exact)."""
+    if exact is None:
+        if len(xy) == 0:
+            return np.zeros(0, dtype=np.int64), xy, None
+        order = np.lexsort((xy[:, 1], xy[:, 0]))
+        s = xy[order]
+        new = np.ones(len(s), dtype=bool)
+        new[1:] = (s[1:, 0] != s[:-1, 0]) | (s[1:, 1] != s[:-1, 1])
+        group = np.cumsum(new) - 1
+        ids = np.empty(len(xy), dtype=np.int64)
+        ids[order] = group
+        return ids, s[new] + 0.0, None  # + 0.0 turns -0.0 into 0.0
+    seen = {}
+    ids = np.array([seen.setdefault(p, len(seen)) for p in exact], dtype=np.int64)
+    points = list(seen)
+    uxy = np.array([(float(x), float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
+    return ids, uxy, points
