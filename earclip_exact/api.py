@@ -1,4 +1,6 @@
-"""The public API: triangulate, and earcut's flat forms for people switching from earcut."""
+"""The public API: triangulate, triangulate_rings, and earcut's flat forms for people switching."""
+from fractions import Fraction
+
 import numpy as np
 
 from .boundary import build_boundary
@@ -19,13 +21,16 @@ def triangulate(rings, *, fill_rule=None, refine=False):
     rings : list of rings, GeoJSON mapping, or object with ``__geo_interface__``
         A list of rings, each a sequence of ``(x, y)`` or an (n, 2) array; the first ring is the
         outer boundary and the rest are holes (orientation does not matter; the closing point may
-        be repeated). A GeoJSON Polygon or MultiPolygon (a shapely geometry, for instance).
+        be repeated). Or a GeoJSON Polygon or MultiPolygon (a shapely geometry, for instance).
         Coordinates are finite reals: float, int, numpy scalars or ``fractions.Fraction``.
-    fill_rule : None
+    fill_rule : {None, "evenodd", "nonzero", "positive", "negative", "abs_geq_two"}
         None is the strict rule: outer rings are turned counter-clockwise, holes clockwise, and the
-        winding number w of the rings must be 0 or 1 everywhere; the region is {w = 1}.
+        winding number w of the rings must be 0 or 1 everywhere; the region is {w = 1}. With a
+        fill rule the rings are taken as given, not re-oriented, may cross, and the region is the
+        set of points whose winding number satisfies the rule (see ``triangulate_rings``).
     refine : bool
-        Not yet available (raises NotImplementedError when True).
+        When True, flip the interior edges to the constrained Delaunay triangulation (see
+        ``earclip_exact.refine``).
 
     Returns
     -------
@@ -33,13 +38,16 @@ def triangulate(rings, *, fill_rule=None, refine=False):
         ``triangles`` index ``vertices``, whose first rows are the input vertices in input order.
         Every triangle is counter-clockwise with positive area; the triangles tile the region
         exactly; every input vertex on the region's boundary is a corner of the triangles there.
+        Input vertices not on the boundary (spike tips, points of zero-area rings, the second of
+        two equal points) are not used.
 
     Raises
     ------
     InputError
         Unusable input: not numbers, NaN or infinity, wrong shapes, an unknown option.
     InvalidPolygonError
-        The winding number is outside {0, 1} somewhere; carries an exact ``witness`` point.
+        Under the strict rule, the winding number is outside {0, 1} somewhere; the error carries
+        an exact ``witness`` point and its ``winding`` number.
 
     Examples
     --------
@@ -49,26 +57,147 @@ def triangulate(rings, *, fill_rule=None, refine=False):
     >>> triangulate([[(0, 0), (4, 0), (4, 4), (0, 4)], [(1, 1), (1, 2), (2, 2)]]).triangles.shape
     (7, 3)
     """
-    if fill_rule is not None:
-        if fill_rule not in FILL_RULES:
-            raise InputError(f"unknown fill_rule {fill_rule!r}; expected None or one of {FILL_RULES}")
-        raise NotImplementedError("fill rules are not implemented yet")
-    if refine not in (False, True):
-        raise InputError(f"refine must be True or False, got {refine!r}")
-    if refine:
-        raise NotImplementedError("refinement is not implemented yet")
+    _check_options(fill_rule, refine)
     polygon = read_polygon(rings)
-    boundary = build_boundary(polygon)
+    if fill_rule is None:
+        boundary = build_boundary(polygon)
+    else:
+        from .fillrule import build_fill_boundary
+        boundary = build_fill_boundary(polygon, fill_rule)
+    return _finish(polygon, boundary, refine)
+
+
+def triangulate_rings(rings, fill_rule="nonzero", *, refine=False):
+    """Triangulate a set of rings with no outer/hole roles, under a fill rule.
+
+    Rings may come in any order and orientation and may cross each other or themselves (font
+    glyph contours, the rings of a GeoJSON MultiPolygon, islands inside holes inside outers). The
+    region is the set of points whose winding number w, summed over the rings as given, satisfies
+    the rule: ``"evenodd"`` w odd, ``"nonzero"`` w != 0, ``"positive"`` w > 0, ``"negative"``
+    w < 0, ``"abs_geq_two"`` |w| >= 2.
+
+    Returns
+    -------
+    Triangulation
+        As for ``triangulate``; crossing points are new vertices after the input ones.
+    """
+    if fill_rule is None:
+        raise InputError(f"triangulate_rings needs a fill rule, one of {FILL_RULES}")
+    return triangulate(rings, fill_rule=fill_rule, refine=refine)
+
+
+def _check_options(fill_rule, refine):
+    if fill_rule is not None and fill_rule not in FILL_RULES:
+        raise InputError(f"unknown fill_rule {fill_rule!r}; expected None or one of {FILL_RULES}")
+    if refine is not False and refine is not True:
+        raise InputError(f"refine must be True or False, got {refine!r}")
+
+
+def _finish(polygon, boundary, refine):
     linked, starts = bridge_holes(boundary)
-    triangles = []
     rep = boundary.representative
+    triangles = []
     for start in starts:
-        triangles.extend((rep[a], rep[b], rep[c]) for a, b, c in clip_ring(linked, start, boundary.points))
-    return _result(polygon, triangles)
-
-
-def _result(polygon, triangles):
-    points = list(zip(polygon.xs, polygon.ys))
+        triangles.extend((rep[a], rep[b], rep[c])
+                         for a, b, c in clip_ring(linked, start, boundary.points))
+    points = list(zip(polygon.xs, polygon.ys)) + list(boundary.new_points)
     vertices = np.array([(float(x), float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
     array = np.array(triangles, dtype=np.int64).reshape(-1, 3)
-    return Triangulation(vertices, array, points, len(points))
+    result = Triangulation(vertices, array, points, len(polygon.xs))
+    if refine:
+        from .refine import refine as refine_triangulation
+        result = refine_triangulation(result)
+    return result
+
+
+def _flat_rings(vertices, holes, dim):
+    """Rings of (x, y) from earcut's flat coordinates and hole start indices."""
+    if isinstance(dim, bool) or not isinstance(dim, (int, np.integer)) or dim < 2:
+        raise InputError(f"dim must be an integer >= 2, got {dim!r}")
+    flat = list(vertices.reshape(-1).tolist() if isinstance(vertices, np.ndarray) else vertices)
+    if len(flat) % dim:
+        raise InputError(f"{len(flat)} coordinates is not a multiple of dim={dim}")
+    count = len(flat) // dim
+    starts = [0] + [_hole_index(h, count) for h in (holes or [])] + [count]
+    if any(b < a for a, b in zip(starts, starts[1:])):
+        raise InputError(f"hole indices must increase and lie in [0, {count}]: {list(holes)}")
+    points = [flat[i * dim:(i + 1) * dim] for i in range(count)]
+    return [points[a:b] for a, b in zip(starts, starts[1:])]
+
+
+def _hole_index(h, count):
+    if isinstance(h, bool) or not isinstance(h, (int, np.integer)) or not 0 <= h <= count:
+        raise InputError(f"hole index {h!r} is not a vertex index in [0, {count}]")
+    return int(h)
+
+
+def _project_planar(rings):
+    """Drop the coordinate of the largest component of the outer ring's Newell normal (exactly)."""
+    outer = rings[0] if rings else []
+    normal = [Fraction(0)] * 3
+    for i, p in enumerate(outer):
+        q = outer[(i + 1) % len(outer)]
+        try:
+            a = [Fraction(v) for v in p[:3]]
+            b = [Fraction(v) for v in q[:3]]
+        except (TypeError, ValueError, OverflowError):
+            raise InputError(f"vertex {i} has a coordinate that is not a finite real: {p!r}") from None
+        normal[0] += (a[1] - b[1]) * (a[2] + b[2])
+        normal[1] += (a[2] - b[2]) * (a[0] + b[0])
+        normal[2] += (a[0] - b[0]) * (a[1] + b[1])
+    drop = max(range(3), key=lambda k: (abs(normal[k]), k == 2))
+    keep = {0: (1, 2), 1: (2, 0), 2: (0, 1)}[drop]  # cyclic order keeps the normal pointing up
+    return [[(p[keep[0]], p[keep[1]]) for p in ring] for ring in rings]
+
+
+def earcut(vertices, holes=None, dim=2):
+    """Drop-in for mapbox/earcut's flat API: triangle vertex indices as a flat list.
+
+    Parameters
+    ----------
+    vertices : sequence of numbers
+        Flat coordinates ``[x0, y0, x1, y1, ...]`` (``dim`` numbers a vertex).
+    holes : sequence of int, optional
+        Index (in vertices, not coordinates) where each hole starts.
+    dim : int
+        Coordinates per vertex. With 2, the (x, y) plane. With 3 or more, the polygon is taken
+        as planar in 3-D and projected exactly by dropping the coordinate of the largest
+        component of its Newell normal (coordinates beyond the third are ignored); the indices
+        are unchanged and the triangles turn counter-clockwise seen from the normal's side.
+
+    Returns
+    -------
+    list of int
+        Three indices a triangle, as earcut returns them; unlike earcut, exact and conforming.
+
+    Examples
+    --------
+    >>> indices = earcut([0, 0, 4, 0, 4, 4, 0, 4, 1, 1, 2, 1, 2, 2], holes=[4])
+    >>> len(indices) // 3  # n + 2 h - 2 triangles for n vertices and h holes
+    7
+    >>> len(earcut([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0], dim=3))  # a square in the plane z = 0
+    6
+    """
+    rings = _flat_rings(vertices, holes, dim)
+    rings = _project_planar(rings) if dim >= 3 else rings
+    return triangulate(rings).flat()
+
+
+def triangulate_float64(vertices, ring_end_indices):
+    """The mapbox_earcut form: (n, 2) float64 vertices and each ring's end index; flat uint32 indices.
+
+    Examples
+    --------
+    >>> triangulate_float64(np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float), [4]).tolist()
+    [3, 0, 1, 1, 2, 3]
+    """
+    array = np.asarray(vertices)
+    if array.ndim != 2 or array.shape[1] != 2:
+        raise InputError(f"vertices must have shape (n, 2), got {array.shape}")
+    ends = [int(e) for e in np.asarray(ring_end_indices).reshape(-1).tolist()]
+    starts = [0] + ends[:-1]
+    if ends and ends[-1] != len(array) or any(b < a for a, b in zip(starts, ends)):
+        raise InputError(f"ring end indices must increase and end at {len(array)}: {ends}")
+    rings = [array[a:b] for a, b in zip(starts, ends)]
+    flat = triangulate(rings).triangles.reshape(-1)
+    return flat.astype(np.uint32)

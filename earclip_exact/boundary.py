@@ -41,16 +41,20 @@ class Boundary:
     points : list of tuple
         Distinct points (exact coordinates), indexed by point id.
     representative : list of int
-        For each point id, the smallest input vertex index at that point.
+        For each point id, the output vertex index: the smallest input vertex index at that
+        point, or ``n_input + k`` for the k-th entry of ``new_points``.
     loops : list of list of int
         Closed loops of point ids, each with the region on its left; a counter-clockwise loop
         is the outer boundary of a face, a clockwise one a hole of a face.
+    new_points : list of tuple
+        Exact points that are vertices of the boundary but not of the input, in output order.
     """
 
-    def __init__(self, points, representative, loops):
+    def __init__(self, points, representative, loops, new_points=()):
         self.points = points
         self.representative = representative
         self.loops = loops
+        self.new_points = list(new_points)  # exact points not in the input (fill-rule crossings)
 
 
 # ---------------------------------------------------------------------------- exact measures
