@@ -4,6 +4,7 @@ Every number reaching this module is turned into a ``gmpy2.mpq`` without roundin
 determinants below are the exact values and their signs are never wrong.
 """
 import math
+import numbers
 from fractions import Fraction
 
 import gmpy2
@@ -33,6 +34,8 @@ def to_exact(value, argument="value"):
         return mpq(value.numerator, value.denominator)
     if isinstance(value, float):  # numpy.float64 and other float subclasses
         return to_exact(float(value), argument)
+    if isinstance(value, numbers.Integral):  # numpy integers (they lack as_integer_ratio), int subclasses
+        return mpq(int(value))
     ratio = getattr(value, "as_integer_ratio", None)  # numpy scalars, Decimal, ...
     if ratio is None:
         raise PredicateInputError(argument, value, "coordinate is not a real number")

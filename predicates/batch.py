@@ -32,7 +32,7 @@ def _as_points(array, name):
         raise PredicateInputError(name, f"array of dtype {raw.dtype}",
                                   "expected float64 coordinates (or values exact in float64)")
     points = np.ascontiguousarray(raw, dtype=np.float64)
-    if raw.dtype != np.float64 and not np.array_equal(points.astype(raw.dtype), raw):
+    if raw.dtype != np.float64 and not np.array_equal(points.astype(raw.dtype), raw, equal_nan=raw.dtype.kind == "f"):
         raise PredicateInputError(name, f"array of dtype {raw.dtype}",
                                   "some coordinates are not exactly representable in float64")
     return points

@@ -7,23 +7,29 @@ from enum import Enum
 
 from ._exact import point_to_exact, to_fraction
 from .core import orient2d
+from .errors import PredicateInputError
 
 _PLAIN = (float, int)
 
 
 def _point(p, name):
-    """Return p as a pair whose coordinates compare exactly with Python's operators."""
+    """Return p as a pair whose coordinates compare exactly with Python's operators.
+
+    Python floats and ints pass through (their comparisons, even mixed, are exact) once known to be
+    finite; everything else becomes exact ``mpq``, or raises PredicateInputError naming `name`.
+    """
     try:
         x, y = p
     except (TypeError, ValueError):
         return point_to_exact(p, name)
-    if type(x) in _PLAIN and type(y) in _PLAIN:
+    if type(x) in _PLAIN and type(y) in _PLAIN and x - x == 0 and y - y == 0:
         return x, y
     return point_to_exact(p, name)
 
 
-def _sign(x):
-    return (x > 0) - (x < 0)
+def _compare(x, y):
+    """-1, 0 or +1 as x <, ==, > y, by exact comparison (never by a rounded difference)."""
+    return (x > y) - (x < y)
 
 
 class SegmentLocation(Enum):
@@ -88,9 +94,7 @@ def compare_xy(p, q):
     """
     px, py = _point(p, "p")
     qx, qy = _point(q, "q")
-    if px != qx:
-        return -1 if px < qx else 1
-    return _sign(py - qy) if py != qy else 0
+    return _compare(px, qx) or _compare(py, qy)
 
 
 def _in_closed_box(p, a, b):
@@ -207,7 +211,7 @@ def locate_in_sector(p, apex, first, second):
     (after) is the sector from ray v->w to ray v->u. The sector may be reflex. AT_APEX when p is
     the apex; ON_FIRST / ON_SECOND when p lies on the open ray; INSIDE / OUTSIDE otherwise.
     When both rays point the same way the sector is the full turn less that ray (ON_FIRST there).
-    ``first`` and ``second`` must differ from ``apex``.
+    ``first`` and ``second`` must differ from ``apex`` (else PredicateInputError).
 
     Examples
     --------
@@ -220,8 +224,10 @@ def locate_in_sector(p, apex, first, second):
     o = _point(apex, "apex")
     f = _point(first, "first")
     s = _point(second, "second")
-    if f == o or s == o:
-        raise ValueError("locate_in_sector: the rays' points must differ from the apex")
+    if f == o:
+        raise PredicateInputError("first", first, "the ray's point must differ from the apex")
+    if s == o:
+        raise PredicateInputError("second", second, "the ray's point must differ from the apex")
     if p == o:
         return SectorLocation.AT_APEX
     of = orient2d(o, f, p)
@@ -244,8 +250,8 @@ def locate_in_sector(p, apex, first, second):
 
 def _same_direction(o, u, v):
     """For collinear o, u, v (u, v != o): True when u and v lie on the same ray from o."""
-    return (_sign(u[0] - o[0]) == _sign(v[0] - o[0])
-            and _sign(u[1] - o[1]) == _sign(v[1] - o[1]))
+    return (_compare(u[0], o[0]) == _compare(v[0], o[0])
+            and _compare(u[1], o[1]) == _compare(v[1], o[1]))
 
 
 def intersection_point(a, b, c, d):

@@ -1,0 +1,84 @@
+"""Independent exact oracles for the predicates tests (fractions.Fraction only), checked against sympy.
+
+Nothing here imports the code under test: every expected sign in tests/test_predicates_*.py comes
+from these functions, which share no code with predicates/.
+"""
+from fractions import Fraction
+
+import pytest
+import sympy
+
+
+def exact(value):
+    """Any finite real as a Fraction (Fraction(float) is exact)."""
+    return Fraction(value)
+
+
+def sign(value):
+    return (value > 0) - (value < 0)
+
+
+def orient2d_oracle(a, b, c):
+    """Sign of (bx - ax)(cy - ay) - (by - ay)(cx - ax): +1 counter-clockwise (y up)."""
+    ax, ay, bx, by, cx, cy = (exact(v) for v in (*a, *b, *c))
+    return sign((bx - ax) * (cy - ay) - (by - ay) * (cx - ax))
+
+
+def incircle_oracle(a, b, c, d):
+    """Sign of the 4x4 lifted determinant |x y x^2+y^2 1|, by cofactor expansion along the last column.
+
+    +1 when d is inside the circle of counter-clockwise a, b, c.
+    """
+    rows = [(exact(p[0]), exact(p[1])) for p in (a, b, c, d)]
+    m = [[x, y, x * x + y * y, Fraction(1)] for x, y in rows]
+    return sign(_det(m))
+
+
+def _det(m):
+    """Exact determinant by Laplace expansion along the first row (fine for 4x4)."""
+    if len(m) == 1:
+        return m[0][0]
+    total = Fraction(0)
+    for j, value in enumerate(m[0]):
+        if value:
+            minor = [row[:j] + row[j + 1:] for row in m[1:]]
+            total += (-1) ** j * value * _det(minor)
+    return total
+
+
+def cross(o, u, v):
+    """Exact (u - o) x (v - o)."""
+    ox, oy, ux, uy, vx, vy = (exact(t) for t in (*o, *u, *v))
+    return (ux - ox) * (vy - oy) - (uy - oy) * (vx - ox)
+
+
+@pytest.mark.parametrize("a, b, c", [
+    ((0, 0), (1, 0), (0, 1)), ((0.1, 0.2), (0.3, 0.5), (0.7, 1.1)), ((0.5, 0.5), (12, 12), (24, 24)),
+    ((1e-300, 3e-300), (2.5, 1e300), (-7.25, 0.125))])
+def test_orient2d_oracle_agrees_with_sympy(a, b, c):
+    rational = [sympy.Rational(exact(v).numerator, exact(v).denominator) for v in (*a, *b, *c)]
+    ax, ay, bx, by, cx, cy = rational
+    matrix = sympy.Matrix([[ax, ay, 1], [bx, by, 1], [cx, cy, 1]])
+    assert orient2d_oracle(a, b, c) == sympy.sign(matrix.det())
+
+
+@pytest.mark.parametrize("a, b, c, d", [
+    ((0, 0), (1, 0), (0, 1), (0.5, 0.5)), ((0, 0), (1, 0), (0, 1), (1, 1)),
+    ((0, 0), (1, 0), (0, 1), (2, 2)), ((0.1, 0.2), (0.9, 0.3), (0.4, 1.1), (0.5, 0.5))])
+def test_incircle_oracle_agrees_with_sympy(a, b, c, d):
+    rows = []
+    for p in (a, b, c, d):
+        x, y = (sympy.Rational(exact(v).numerator, exact(v).denominator) for v in p)
+        rows.append([x, y, x * x + y * y, 1])
+    assert incircle_oracle(a, b, c, d) == sympy.sign(sympy.Matrix(rows).det())
+
+
+def test_oracles_match_hand_computed_signs():
+    # counter-clockwise unit right triangle; its circumcircle has centre (1/2, 1/2), radius^2 1/2
+    assert orient2d_oracle((0, 0), (1, 0), (0, 1)) == 1
+    assert orient2d_oracle((0, 0), (0, 1), (1, 0)) == -1
+    assert orient2d_oracle((0, 0), (1, 1), (3, 3)) == 0
+    assert incircle_oracle((0, 0), (1, 0), (0, 1), (0.5, 0.5)) == 1  # the centre is inside
+    assert incircle_oracle((0, 0), (1, 0), (0, 1), (1, 1)) == 0  # (1, 1) is on the circle
+    assert incircle_oracle((0, 0), (1, 0), (0, 1), (2, 2)) == -1
+    assert incircle_oracle((0, 0), (0, 1), (1, 0), (0.5, 0.5)) == -1  # clockwise reverses
