@@ -89,19 +89,6 @@ def cancel_by_id(tri_u, tri_v, bnd_u, bnd_v):
     return residual, survived[inverse[:len(tri_u)]] & nonzero[:len(tri_u)]
 
 
-def boundary_vertex_ids(bnd_u, bnd_v):
-    """Ids of points on the region's boundary: endpoints of id pairs whose boundary multiplicity is nonzero."""
-    if len(bnd_u) == 0:
-        return np.zeros(0, dtype=np.int64)
-    n = int(max(bnd_u.max(), bnd_v.max())) + 1
-    lo, hi = np.minimum(bnd_u, bnd_v), np.maximum(bnd_u, bnd_v)
-    sign = np.where(bnd_u < bnd_v, 1, -1)
-    uniq, inverse = np.unique(lo * n + hi, return_inverse=True)
-    total = np.bincount(inverse, weights=sign, minlength=len(uniq))
-    keep = uniq[total != 0]
-    return np.unique(np.concatenate([keep // n, keep % n]))
-
-
 def supporting_line(p, q):
     """An exact key of the line through the distinct points p < q (Fractions): slope and intercept, or x."""
     dx, dy = q[0] - p[0], q[1] - p[1]

@@ -16,6 +16,7 @@ import numpy as np
 from predicates import intersection_point, orient2d, orient2d_batch
 
 _DEKKER_SPLITTER = 134217729.0  # 2**27 + 1
+_MAX_CELLS = 64  # a box over more grid cells than this is paired directly
 _SAFE_LOW, _SAFE_HIGH = 2.0 ** -400, 2.0 ** 400  # where two_product is exact and fsum cannot underflow
 
 
@@ -72,24 +73,60 @@ def boxes(xy, *corner_ids):
 
 
 def box_pairs(box, strict):
-    """Index pairs (i, j), i != j, whose boxes meet: in their interiors when `strict`, else as closed boxes."""
+    """Index pairs (i, j), i != j, whose boxes meet: in their interiors when `strict`, else as closed boxes.
+
+    A uniform grid (cell side: the median of the box sizes) lists each pair once, in the
+    cell holding the low corner of the two boxes' intersection; boxes spanning many cells are
+    paired with every box directly. Cell numbers come from rounded arithmetic that is monotone in
+    the coordinates, so two boxes that meet always share a cell.
+    """
     xmin, xmax, ymin, ymax = box
-    order = np.argsort(xmin, kind="stable")
-    xs = xmin[order]
-    hi = np.searchsorted(xs, xmax[order], side="left" if strict else "right")
-    start = np.arange(len(xs)) + 1
-    counts = np.maximum(hi - start, 0)
-    total = int(counts.sum())
-    if total == 0:
+    n = len(xmin)
+    if n < 2:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    first = np.repeat(np.arange(len(xs)), counts)
-    offsets = np.arange(total) - np.repeat(np.cumsum(counts) - counts, counts)
-    second = first + 1 + offsets
-    i, j = order[first], order[second]
+    size = np.maximum(xmax - xmin, ymax - ymin)
+    side = float(np.percentile(size, 50))
+    if not side > 0:
+        side = float(size.max()) or 1.0
+    x0, y0 = float(xmin.min()), float(ymin.min())
+    cx0, cx1 = np.floor((xmin - x0) / side), np.floor((xmax - x0) / side)
+    cy0, cy1 = np.floor((ymin - y0) / side), np.floor((ymax - y0) / side)
+    nx, ny = cx1 - cx0 + 1, cy1 - cy0 + 1
+    cells = nx * ny
+    big = cells > _MAX_CELLS
+    small = np.flatnonzero(~big)
+    reps = cells[small].astype(np.int64)
+    owner = np.repeat(small, reps)
+    offset = np.arange(len(owner)) - np.repeat(np.cumsum(reps) - reps, reps)
+    width = nx[owner].astype(np.int64)
+    gx = cx0[owner].astype(np.int64) + offset % width
+    gy = cy0[owner].astype(np.int64) + offset // width
+    key = gx * (int(cy1.max()) + 2) + gy
+    order = np.argsort(key, kind="stable")
+    key, owner = key[order], owner[order]
+    starts = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
+    ends = np.r_[starts[1:], len(key)]
+    group_end = np.repeat(ends, ends - starts)
+    counts = group_end - np.arange(len(key)) - 1
+    first_pos = np.repeat(np.arange(len(key)), counts)
+    second_pos = first_pos + 1 + (np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts))
+    i, j = owner[first_pos], owner[second_pos]
+    cell_x = np.floor((np.maximum(xmin[i], xmin[j]) - x0) / side).astype(np.int64)
+    cell_y = np.floor((np.maximum(ymin[i], ymin[j]) - y0) / side).astype(np.int64)
+    here = cell_x * (int(cy1.max()) + 2) + cell_y == key[first_pos]
+    i, j = i[here], j[here]
+    extra_i, extra_j = [], []
+    for b in np.flatnonzero(big).tolist():
+        others = np.flatnonzero((xmin <= xmax[b]) & (xmin[b] <= xmax) & (ymin <= ymax[b]) & (ymin[b] <= ymax))
+        others = others[(others != b) & (~big[others] | (others > b))]
+        extra_i.append(np.full(len(others), b))
+        extra_j.append(others)
+    if extra_i:
+        i, j = np.concatenate([i] + extra_i), np.concatenate([j] + extra_j)
     if strict:
-        keep = (ymin[i] < ymax[j]) & (ymin[j] < ymax[i]) & (xmin[j] < xmax[i]) & (xmin[i] < xmax[j])
+        keep = (xmin[i] < xmax[j]) & (xmin[j] < xmax[i]) & (ymin[i] < ymax[j]) & (ymin[j] < ymax[i])
     else:
-        keep = (ymin[i] <= ymax[j]) & (ymin[j] <= ymax[i])
+        keep = (xmin[i] <= xmax[j]) & (xmin[j] <= xmax[i]) & (ymin[i] <= ymax[j]) & (ymin[j] <= ymax[i])
     return i[keep], j[keep]
 
 
@@ -315,3 +352,44 @@ def points_inside_edges(problem, point_ids, edge_u, edge_v):
                     problem.exact_point(p), problem.exact_point(edge_u[e]), problem.exact_point(edge_v[e])):
                 found.append((p, e))
     return found
+
+
+def on_region_boundary(problem, vertex_ids, edges):
+    """The vertices of `vertex_ids` lying on the support of the boundary chain (multiplicity not 0).
+
+    For each vertex v, the directed edges ending at v or passing through it are summed per ray
+    from v (an exact direction key); v is on the region's boundary when some ray's sum is not 0.
+    A spike (an edge walked there and back) therefore does not count as boundary.
+    """
+    u, v = edges
+    if len(vertex_ids) == 0 or len(u) == 0:
+        return []
+    ends = np.concatenate([u, v])
+    order = np.argsort(ends, kind="stable")
+    sorted_ends = ends[order]
+    through = {}
+    for p, e in points_inside_edges(problem, vertex_ids, u, v):
+        through.setdefault(p, []).append(e)
+    found = []
+    for p in vertex_ids.tolist():
+        lo, hi = np.searchsorted(sorted_ends, [p, p + 1])
+        rays = {}
+        here = problem.exact_point(p)
+        for k in order[lo:hi].tolist():
+            e = k % len(u)
+            other, sign = (v[e], 1) if k < len(u) else (u[e], -1)
+            add_to_ray(rays, here, problem.exact_point(int(other)), sign)
+        for e in through.get(p, []):
+            a, b = problem.exact_point(int(u[e])), problem.exact_point(int(v[e]))
+            add_to_ray(rays, here, b, 1)
+            add_to_ray(rays, here, a, -1)
+        if any(rays.values()):
+            found.append(p)
+    return found
+
+
+def add_to_ray(rays, origin, toward, sign):
+    """Add `sign` to the ray from origin through toward, keyed by its exact direction."""
+    dx, dy = toward[0] - origin[0], toward[1] - origin[1]
+    key = ("v", dy > 0) if dx == 0 else ("s", dx > 0, dy / dx)
+    rays[key] = rays.get(key, 0) + sign

@@ -1,0 +1,421 @@
+"""The exact triangulation validator: prove or refute that triangles tile a polygon.
+
+The region
+----------
+Orient ring 0 (the outer ring) counter-clockwise and every other ring (a hole) clockwise, by the
+sign of its exact signed area; a ring of zero area contributes nothing. Let B be the 1-chain of
+these directed edges and w(p) its winding number at a point p on no edge. The polygon is well
+formed when w is 0 or 1 everywhere; the region is {w = 1}.
+
+Why coverage is decided exactly
+-------------------------------
+Let T be the triangles and dT the 1-chain of their directed edges. For a point p on no edge the
+winding number of dT at p is the number of counter-clockwise triangles containing p minus the
+number of clockwise ones (winding numbers add over chains, and a triangle winds +1 or -1 around
+its interior, 0 outside). The validator checks
+
+1. every triangle is counter-clockwise with positive area (exact ``orient2d``);
+2. no two triangles have intersecting interiors (an exact separating-axis test on candidate pairs
+   from bounding boxes);
+3. dT - B vanishes as a 1-chain: on every supporting line (an exact rational key), the signed
+   multiplicities of all segments on it sum to zero on every elementary interval between the
+   endpoints lying on that line. Segments with the same two endpoints are cancelled first, by
+   point id; that is the same sum, evaluated early.
+
+If 3 holds, dT and B have the same winding number everywhere off the segments, so by 1 the
+coverage count cov(p) equals w(p). By 2, cov is 0 or 1, hence w is 0 or 1: the input is well
+formed, and the triangles cover exactly {w = 1}, with disjoint interiors -- they tile the region.
+Conversely a tiling gives cov = 1 on {w = 1} and 0 elsewhere, i.e. cov = w off the segments, and
+two chains whose winding numbers agree everywhere are equal (the jump of the winding number
+across a segment is its multiplicity), so 3 holds. This is also why w must lie in {0, 1}: with
+w = 2 somewhere (say two outer rings overlapping) no set of non-overlapping triangles has the
+boundary B, and reading the region as {w = 1} would silently drop the doubled part; such input
+is reported as ``ill_formed_input`` with an exact witness point on no edge and its winding number.
+
+Floats serve only to pick candidates (bounding boxes of rounded coordinates, which never lose a
+true candidate because rounding to nearest is monotone); every decision is an exact predicate or
+exact rational arithmetic. When the triangulation is not valid, each nonzero interval of 3 is
+classified by the exact value of cov - w just beside it (a symbolically perturbed point): below 0
+is a ``gap`` (region not covered), above 0 an ``excess`` (covered twice, or outside the region).
+"""
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+import numpy as np
+
+from .errors import InputError, TriangulationDefectError
+from .validate_chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
+                             reduce_on_lines, triangle_edges)
+from .validate_geometry import (beside, boxes, centroid_point, coverage_at, find_ill_formed, orient_rows,
+                                on_region_boundary, overlapping_pairs, points_inside_edges, ring_orientation, winding_at)
+from .validate_input import build_problem
+
+FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
+MAX_CLASSIFIED = 500  # beyond this many mismatched pieces, the rest are reported unclassified
+
+
+@dataclass(frozen=True)
+class Defect:
+    """Base class of what the validator reports; ``kind`` names it."""
+
+    kind: str
+
+    def __str__(self):
+        return self.kind.replace("_", " ")
+
+
+@dataclass(frozen=True)
+class TriangleDefect(Defect):
+    """A triangle that is clockwise, of zero area, or outside the region (kind says which).
+
+    ``triangle`` is its index in the input; ``corners`` its exact corners (Fractions).
+    """
+
+    triangle: int = -1
+    corners: tuple = ()
+
+    def __str__(self):
+        what = {"clockwise_triangle": "is clockwise", "zero_area_triangle": "has zero area",
+                "outside_region": "lies outside the region"}.get(self.kind, self.kind)
+        return f"triangle {self.triangle} {what}: corners {format_points(self.corners)}"
+
+
+@dataclass(frozen=True)
+class OverlapDefect(Defect):
+    """Two triangles whose interiors intersect."""
+
+    triangles: tuple = ()
+
+    def __str__(self):
+        return f"triangles {self.triangles[0]} and {self.triangles[1]} overlap"
+
+
+@dataclass(frozen=True)
+class BoundaryDefect(Defect):
+    """A piece start -> end of a supporting line where the triangles' boundary misses the region's.
+
+    ``kind`` is ``gap`` (cov - w < 0 on ``side``: region left uncovered), ``excess`` (cov - w > 0:
+    covered twice or outside the region), or ``boundary_mismatch`` (not classified, past
+    ``MAX_CLASSIFIED`` pieces). ``side`` is ``"left"`` or ``"right"`` of start -> end and ``value``
+    is cov - w there; ``triangle_multiplicity`` and ``boundary_multiplicity`` are the signed
+    multiplicities (direction start -> end) of triangle edges and of the oriented boundary.
+    """
+
+    start: tuple = ()
+    end: tuple = ()
+    side: str = ""
+    value: int = 0
+    triangle_multiplicity: int = 0
+    boundary_multiplicity: int = 0
+
+    def __str__(self):
+        what = {"gap": "gap (not covered)", "excess": "excess (covered twice or outside)"}.get(
+            self.kind, "boundary mismatch")
+        return (f"{what} on the {self.side or 'unknown'} of the segment {format_points((self.start, self.end))}"
+                f" (triangle edges {self.triangle_multiplicity}, region boundary {self.boundary_multiplicity})")
+
+
+@dataclass(frozen=True)
+class SteinerPoint(Defect):
+    """A triangle corner that is not an input vertex."""
+
+    point: tuple = ()
+    triangles: tuple = ()
+
+    def __str__(self):
+        return f"Steiner point {format_points((self.point,))} (not an input vertex), in triangles {list(self.triangles)[:6]}"
+
+
+@dataclass(frozen=True)
+class TJunction(Defect):
+    """An input vertex lying in the open interior of a triangle edge (edge k runs from corner k to k+1)."""
+
+    vertex: int = -1
+    point: tuple = ()
+    triangle: int = -1
+    edge: int = -1
+
+    def __str__(self):
+        return (f"T-junction: input vertex {self.vertex} {format_points((self.point,))} lies inside "
+                f"edge {self.edge} of triangle {self.triangle}")
+
+
+@dataclass(frozen=True)
+class IllFormedInput(Defect):
+    """The rings do not define a region: the winding number at ``witness`` (on no edge) is ``winding``."""
+
+    witness: tuple = ()
+    winding: int = 0
+
+    def __str__(self):
+        return (f"ill-formed input: winding number {self.winding} at {format_points((self.witness,))},"
+                f" outside {{0, 1}}")
+
+
+@dataclass
+class ValidationReport:
+    """The validator's verdict and everything it found.
+
+    Attributes
+    ----------
+    valid : bool
+        The triangles tile the region exactly (no defects).
+    conforming : bool
+        Valid, no T-junction, and every input vertex on the region's boundary is a triangle corner.
+    defects : list of Defect
+        Everything wrong, typed; Steiner points only when ``allow_steiner=False``.
+    steiner_points : list of SteinerPoint
+    t_junctions : list of TJunction
+    area_deviation : fractions.Fraction
+        Exact signed area of the triangles (clockwise ones count negative) minus the integral of
+        w (the region's area when the input is well formed).
+    winding_defects : list of IllFormedInput
+    boundary_corners_missing : list of int
+        Input rows of vertices on the region's boundary that are no triangle corner.
+    """
+
+    valid: bool
+    conforming: bool
+    defects: list
+    steiner_points: list
+    t_junctions: list
+    area_deviation: Fraction
+    winding_defects: list
+    boundary_corners_missing: list = field(default_factory=list)
+    n_triangles: int = 0
+
+    def counts(self):
+        """Number of defects per kind (T-junctions and Steiner points included under their kinds)."""
+        out = {}
+        for d in self.defects + self.t_junctions + ([] if any(
+                d.kind == "steiner_point" for d in self.defects) else self.steiner_points):
+            out[d.kind] = out.get(d.kind, 0) + 1
+        return out
+
+    def to_json(self):
+        """A JSON-ready dict: verdicts, counts, and each defect with exact values as strings."""
+        return {
+            "valid": self.valid, "conforming": self.conforming, "triangles": self.n_triangles,
+            "area_deviation": str(self.area_deviation), "counts": self.counts(),
+            "defects": [defect_to_json(d) for d in self.defects],
+            "t_junctions": [defect_to_json(d) for d in self.t_junctions],
+            "steiner_points": [defect_to_json(d) for d in self.steiner_points],
+        }
+
+
+def defect_to_json(defect):
+    """A defect as a dict; exact numbers become strings like ``"1/3"``, pairs become lists."""
+    out = {}
+    for name, value in vars(defect).items():
+        out[name] = json_value(value)
+    out["message"] = str(defect)
+    return out
+
+
+def json_value(value):
+    if isinstance(value, Fraction):
+        return str(value) if value.denominator != 1 else int(value)
+    if isinstance(value, (tuple, list)):
+        return [json_value(v) for v in value]
+    return value
+
+
+def format_points(points):
+    """Exact points as text: ``(1/3, 2)``, with a float reading when a coordinate is not an integer."""
+    parts = []
+    for x, y in points:
+        text = f"({x}, {y})"
+        if Fraction(x).denominator != 1 or Fraction(y).denominator != 1:
+            text += f" ~({float(x):.17g}, {float(y):.17g})"
+        parts.append(text)
+    return " -> ".join(parts)
+
+
+def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=None):
+    """Decide exactly whether the triangles tile the region of the rings, and report every defect.
+
+    Parameters
+    ----------
+    rings : list of rings
+        Ring 0 is the outer boundary, the others holes; each ring a list of ``[x, y]`` or an
+        (n, 2) array, its closing point repeated or not. Coordinates: float, int or Fraction.
+    triangles : array_like
+        (m, 3) indices into the concatenated input vertices (ring by ring, as given, closing points
+        included when given), a flat earcut-style list of 3m indices, or (m, 3, 2) coordinates.
+    vertices : array_like, optional
+        (k, 2) coordinates that the indices refer to instead; they are matched to input vertices by
+        exact equality, and the others are Steiner points.
+    allow_steiner : bool
+        When False, every triangle corner that is not an input vertex is a defect.
+    fill_rule : None
+        Other fill rules are not implemented yet (NotImplementedError).
+
+    Returns
+    -------
+    ValidationReport
+
+    Raises
+    ------
+    InputError
+        On NaN or infinite coordinates, ragged or wrongly shaped input, indices out of range or not
+        integers.
+
+    Examples
+    --------
+    >>> square = [[[0, 0], [2, 0], [2, 2], [0, 2]]]
+    >>> validate(square, [[0, 1, 2], [0, 2, 3]]).valid
+    True
+    >>> report = validate(square, [[0, 1, 2]])
+    >>> report.valid, report.area_deviation, sorted(report.counts())
+    (False, Fraction(-2, 1), ['gap'])
+    >>> validate(square, [[0, 2, 1], [0, 2, 3]]).defects[0].kind
+    'clockwise_triangle'
+    """
+    if fill_rule is not None:
+        if fill_rule not in FILL_RULES:
+            raise InputError(f"unknown fill rule {fill_rule!r}; expected one of {', '.join(FILL_RULES)}",
+                             "fill_rule")
+        raise NotImplementedError("validate: fill rules other than the strict default are not implemented yet")
+    problem = build_problem(rings, triangles, vertices)
+    return Validation(problem, allow_steiner).run()
+
+
+class Validation:
+    """One run of the validator; all state lives here, for the length of the call."""
+
+    def __init__(self, problem, allow_steiner):
+        self.problem = problem
+        self.allow_steiner = allow_steiner
+        self.defects = []
+
+    def run(self):
+        p = self.problem
+        tri = p.triangles
+        signs = orient_rows(p, tri[:, 0], tri[:, 1], tri[:, 2])
+        self.report_bad_orientations(signs)
+        steiner = self.find_steiner_points()
+        orientations = [ring_orientation(p, ids) * (1 if k == 0 else -1) for k, ids in enumerate(p.rings)]
+        self.boundary = oriented_boundary_edges(p.rings, orientations)
+        tri_u, tri_v = triangle_edges(tri)
+        residual, survived = cancel_by_id(tri_u, tri_v, *self.boundary)
+        pieces, _ = reduce_on_lines(residual, p.exact_point)
+        deviation = area_of_residual(residual, p.exact_point)
+        ccw_tri = np.where((signs < 0)[:, None], tri[:, ::-1], tri)
+        nondegenerate = np.flatnonzero(signs != 0)
+        overlaps = overlapping_pairs(p, ccw_tri[nondegenerate])
+        for i, j in nondegenerate[overlaps].tolist():
+            self.defects.append(OverlapDefect("overlap", (min(i, j), max(i, j))))
+        winding = []
+        if pieces or self.defects:
+            winding = self.diagnose(tri, signs, pieces, survived)
+        t_junctions = self.find_t_junctions(tri_u, tri_v, survived)
+        missing = self.missing_boundary_corners()
+        valid = not self.defects
+        conforming = valid and not t_junctions and not missing
+        return ValidationReport(valid, conforming, self.defects, steiner, t_junctions, deviation, winding,
+                                missing, len(tri))
+
+    def report_bad_orientations(self, signs):
+        p = self.problem
+        for t in np.flatnonzero(signs <= 0).tolist():
+            kind = "clockwise_triangle" if signs[t] < 0 else "zero_area_triangle"
+            corners = tuple(p.exact_point(v) for v in p.triangles[t].tolist())
+            self.defects.append(TriangleDefect(kind, t, corners))
+
+    def find_steiner_points(self):
+        p = self.problem
+        corners = p.triangles.reshape(-1)
+        new = np.flatnonzero(~p.is_input[corners])
+        by_point = {}
+        for k in new.tolist():
+            by_point.setdefault(int(corners[k]), []).append(k // 3)
+        found = [SteinerPoint("steiner_point", p.exact_point(v), tuple(sorted(set(ts))))
+                 for v, ts in sorted(by_point.items())]
+        if not self.allow_steiner:
+            self.defects.extend(found)
+        return found
+
+    def diagnose(self, tri, signs, pieces, survived):
+        """Explain an invalid result: ill-formed input, gap and excess pieces, triangles outside."""
+        p = self.problem
+        edge_box = boxes(p.xy, *self.boundary)
+        ill = find_ill_formed(p, self.boundary)
+        winding = []
+        if ill is not None:
+            winding.append(IllFormedInput("ill_formed_input", ill[0], ill[1]))
+            self.defects.extend(winding)
+        tri_box = boxes(p.xy, tri[:, 0], tri[:, 1], tri[:, 2]) if len(tri) else None
+        for n, piece in enumerate(pieces):
+            base = dict(start=piece.start, end=piece.end, triangle_multiplicity=piece.triangle_mult,
+                        boundary_multiplicity=piece.boundary_mult)
+            if n >= MAX_CLASSIFIED:
+                self.defects.append(BoundaryDefect("boundary_mismatch", **base))
+                continue
+            for side_sign, side in ((1, "left"), (-1, "right")):
+                point = beside(piece.start, piece.end, side_sign)
+                cov = coverage_at(p, tri, signs, tri_box, point) if tri_box is not None else 0
+                value = cov - winding_at(p, self.boundary, edge_box, point)
+                if value:
+                    kind = "gap" if value < 0 else "excess"
+                    self.defects.append(BoundaryDefect(kind, side=side, value=value, **base))
+        touched = np.unique(np.flatnonzero(survived) // 3)
+        for t in touched[signs[touched] > 0][:MAX_CLASSIFIED].tolist():
+            w = winding_at(p, self.boundary, edge_box, centroid_point(p, tri[t].tolist()))
+            if w != 1:
+                corners = tuple(p.exact_point(v) for v in tri[t].tolist())
+                self.defects.append(TriangleDefect("outside_region", t, corners))
+        return winding
+
+    def find_t_junctions(self, tri_u, tri_v, survived):
+        p = self.problem
+        found = set()
+        # input vertices no triangle uses, lying inside any triangle edge
+        used = np.zeros(len(p.xy), dtype=bool)
+        used[p.triangles.reshape(-1)] = True
+        unused = np.flatnonzero(p.is_input & ~used)
+        for v, e in points_inside_edges(p, unused, tri_u, tri_v):
+            found.add((v, e))
+        # used input vertices inside a triangle edge: such an edge survives id cancellation
+        edges = np.flatnonzero(survived)
+        if len(edges):
+            used_input = np.flatnonzero(p.is_input & used)
+            for v, e in points_inside_edges(p, used_input, tri_u[edges], tri_v[edges]):
+                found.add((v, int(edges[e])))
+        return [TJunction("t_junction", int(p.first_row[v]), p.exact_point(v), e // 3, e % 3)
+                for v, e in sorted(found, key=lambda ve: (ve[1], ve[0]))]
+
+    def missing_boundary_corners(self):
+        p = self.problem
+        used = np.zeros(len(p.xy), dtype=bool)
+        used[p.triangles.reshape(-1)] = True
+        unused = np.flatnonzero(p.is_input & ~used)
+        return sorted(int(p.first_row[v]) for v in on_region_boundary(p, unused, self.boundary))
+
+
+def is_valid_triangulation(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=None):
+    """True when the triangles tile the region of the rings exactly.
+
+    Examples
+    --------
+    >>> is_valid_triangulation([[[0, 0], [1, 0], [0, 1]]], [0, 1, 2])
+    True
+    >>> is_valid_triangulation([[[0, 0], [1, 0], [0, 1]]], [0, 2, 1])
+    False
+    """
+    return validate(rings, triangles, vertices, allow_steiner=allow_steiner, fill_rule=fill_rule).valid
+
+
+def check_triangulation(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=None):
+    """Raise TriangulationDefectError on the first defect; return the report when valid.
+
+    Examples
+    --------
+    >>> check_triangulation([[[0, 0], [1, 0], [0, 1]]], [[0, 2, 1]])
+    Traceback (most recent call last):
+    ...
+    earclip_exact.errors.TriangulationDefectError: triangle 0 is clockwise: corners (0, 0) -> (0, 1) -> (1, 0)
+    """
+    report = validate(rings, triangles, vertices, allow_steiner=allow_steiner, fill_rule=fill_rule)
+    if report.defects:
+        raise TriangulationDefectError(report.defects[0])
+    return report
