@@ -1,0 +1,67 @@
+"""Every earcut fixture, under the 8 exact transforms: valid and conforming, or rightly rejected.
+
+Rejected fixtures (the strict rule needs the winding number to be 0 or 1 everywhere):
+bad-hole, issue142, simplified-us-border, water, water-huge, water-huge2 have edges that cross
+(earcut accepts area errors on them: see tests/data/earcut/expected.json); issue107 has a hole
+outside the outer ring. For each, the witness point's winding number is recomputed here with
+Fractions, independently of the triangulator.
+"""
+import json
+from pathlib import Path
+
+import pytest
+
+from earclip_exact import triangulate
+from earclip_exact.errors import InvalidPolygonError
+from earclip_exact.validate import validate
+from oracle import TRANSFORMS, on_some_edge, transform_rings, winding_number
+
+DATA = Path(__file__).parent / "data" / "earcut"
+FIXTURES = sorted(p.stem for p in DATA.glob("*.json") if p.stem != "expected")
+REJECTED = {"bad-hole", "issue142", "simplified-us-border", "water", "water-huge", "water-huge2",
+            "issue107"}
+LARGE = {"water-huge", "water-huge2", "water-huge3", "water", "water2", "rain", "touching-holes6"}
+
+
+def load(name):
+    return json.loads((DATA / f"{name}.json").read_text())
+
+
+def used_somewhere(result, vertex):
+    """True when the point of input vertex `vertex` is a corner of some triangle."""
+    point = tuple(result.vertices[vertex])
+    return any(tuple(result.vertices[i]) == point for i in set(result.triangles.reshape(-1).tolist()))
+
+
+def check_one(rings, name):
+    try:
+        result = triangulate(rings)
+    except InvalidPolygonError as error:
+        assert name in REJECTED, f"{name} rejected: {error}"
+        assert not on_some_edge(error.witness, rings)
+        assert winding_number(error.witness, rings) == error.winding
+        assert error.winding not in (0, 1)
+        return
+    assert name not in REJECTED, f"{name} should be rejected"
+    report = validate(rings, result.triangles)
+    assert report.valid, (name, report.defects[:3])
+    assert report.conforming or all(not used_somewhere(result, t.vertex) for t in report.t_junctions), (name, report.t_junctions[:3])
+    assert not report.steiner_points
+    assert (result.vertices[:sum(map(len, rings))] == [p for r in rings for p in r]).all()
+
+
+@pytest.mark.parametrize("name", FIXTURES)
+def test_fixture(name):
+    check_one(load(name), name)
+
+
+@pytest.mark.parametrize("transform", [t for t in TRANSFORMS if t != "identity"])
+@pytest.mark.parametrize("name", [n for n in FIXTURES if n not in LARGE])
+def test_fixture_transformed(name, transform):
+    check_one(transform_rings(load(name), transform), name)
+
+
+@pytest.mark.parametrize("transform", ["rot90", "mirror"])
+@pytest.mark.parametrize("name", sorted(LARGE))
+def test_large_fixture_transformed(name, transform):
+    check_one(transform_rings(load(name), transform), name)
