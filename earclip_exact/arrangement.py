@@ -1,0 +1,175 @@
+"""The exact segment arrangement: split directed edges at every point where they meet another edge.
+
+Given edges between exact points, the pieces returned have no point of the arrangement in their
+open interiors: every edge is cut at each input point lying inside it and at each proper crossing
+with another edge, whose point is constructed exactly (a pair of Fractions). A constructed point
+equal to an existing one is that point (one id per exact point), so three edges crossing at one
+point, or a crossing on an input vertex, give one vertex.
+
+Candidate pairs come from a uniform grid over the edges' bounding boxes (``spatial.Grid``, a
+filter on float approximations only): each pair whose boxes meet is tested once, in the grid cell
+holding the lower-left corner of the boxes' intersection, and decided by exact predicates. The
+work is about the number of edges plus the number of pairs sharing a cell, so short edges (the
+usual case) cost O(n + k) for k crossings; edges spanning many cells cost more.
+"""
+from fractions import Fraction
+
+from predicates import orient2d
+
+from .spatial import Grid
+
+
+def _bounding_box(points):
+    xs = [p[0] for p in points]
+    ys = [p[1] for p in points]
+    return min(xs), min(ys), max(xs), max(ys)
+
+
+def _strictly_inside(p, a, b):
+    """For p collinear with a and b: True when p lies in the open segment ab."""
+    if p == a or p == b:
+        return False
+    return (min(a[0], b[0]) <= p[0] <= max(a[0], b[0])
+            and min(a[1], b[1]) <= p[1] <= max(a[1], b[1]))
+
+
+def crossing_point(a, b, c, d):
+    """The exact common point of segments ab and cd, which must cross properly, as Fractions.
+
+    Examples
+    --------
+    >>> crossing_point((0, 0), (2, 2), (0, 2), (2, 0))
+    (Fraction(1, 1), Fraction(1, 1))
+    """
+    ax, ay = Fraction(a[0]), Fraction(a[1])
+    rx, ry = Fraction(b[0]) - ax, Fraction(b[1]) - ay
+    cx, cy = Fraction(c[0]), Fraction(c[1])
+    sx, sy = Fraction(d[0]) - cx, Fraction(d[1]) - cy
+    t = ((cx - ax) * sy - (cy - ay) * sx) / (rx * sy - ry * sx)
+    return ax + t * rx, ay + t * ry
+
+
+class _Splitter:
+    """The points found inside each edge, and the point ids of constructed crossings."""
+
+    def __init__(self, points, edges):
+        self.points = points
+        self.edges = edges
+        self.ids = {p: pid for pid, p in enumerate(points)}  # Fraction(1, 2) == 0.5, same hash
+        self.inside = {}  # edge index -> point ids in its open interior
+        self.crossings = 0
+
+    def point_id(self, p):
+        """The id of exact point p, adding it as a new point when it is not there yet."""
+        pid = self.ids.get(p)
+        if pid is None:
+            pid = self.ids[p] = len(self.points)
+            self.points.append(p)
+        return pid
+
+    def mark(self, k, pid):
+        self.inside.setdefault(k, []).append(pid)
+
+    def meet(self, i, j):
+        """Record how edges i and j meet: a proper crossing, or endpoints lying inside the other."""
+        a, b = self.edges[i]
+        c, d = self.edges[j]
+        points = self.points
+        pa, pb, pc, pd = points[a], points[b], points[c], points[d]
+        o1 = orient2d(pa, pb, pc)
+        o2 = orient2d(pa, pb, pd)
+        if o1 == o2 and o1 != 0:
+            return  # cd on one side of ab's line
+        o3 = orient2d(pc, pd, pa)
+        o4 = orient2d(pc, pd, pb)
+        if o3 == o4 and o3 != 0:
+            return
+        if o1 != 0 and o2 != 0 and o3 != 0 and o4 != 0:
+            pid = self.point_id(crossing_point(pa, pb, pc, pd))
+            self.crossings += 1
+            self.mark(i, pid)
+            self.mark(j, pid)
+            return
+        # Touching or collinear: an endpoint of one edge lying inside the other.
+        for o, q, pq in ((o1, c, pc), (o2, d, pd)):
+            if o == 0 and _strictly_inside(pq, pa, pb):
+                self.mark(i, q)
+        for o, q, pq in ((o3, a, pa), (o4, b, pb)):
+            if o == 0 and _strictly_inside(pq, pc, pd):
+                self.mark(j, q)
+
+
+def _edge_boxes(points, edges):
+    boxes = []
+    for a, b in edges:
+        pa, pb = points[a], points[b]
+        boxes.append((min(pa[0], pb[0]), min(pa[1], pb[1]), max(pa[0], pb[0]), max(pa[1], pb[1])))
+    return boxes
+
+
+def _meet_candidates(splitter, boxes, grid):
+    """Test every pair of edges whose boxes meet, once each, in the cell of the overlap's corner."""
+    side = grid.side
+    for cell, bucket in grid.cells.items():
+        count = len(bucket)
+        if count < 2:
+            continue
+        for s in range(count):
+            i = bucket[s]
+            x0, y0, x1, y1 = boxes[i]
+            for t in range(s + 1, count):
+                j = bucket[t]
+                u0, v0, u1, v1 = boxes[j]
+                if u0 > x1 or x0 > u1 or v0 > y1 or y0 > v1:
+                    continue
+                corner_x = x0 if x0 > u0 else u0
+                corner_y = y0 if y0 > v0 else v0
+                if grid.column(corner_x) * side + grid.row(corner_y) != cell:
+                    continue  # this pair is tested in another cell
+                splitter.meet(i, j)
+
+
+def split_edges(points, edges):
+    """Split directed edges at every point where they meet another edge; return the pieces.
+
+    Parameters
+    ----------
+    points : list of tuple
+        Distinct exact points by id. New crossing points are appended to it (Fraction pairs).
+    edges : list of (int, int)
+        Directed edges between distinct point ids; repeats and overlaps are allowed.
+
+    Returns
+    -------
+    pieces : list of (int, int)
+        Each edge's pieces in order along it, in its direction. No point of ``points`` lies in
+        the open interior of a piece, and two pieces meet only at common endpoints or coincide.
+    crossings : int
+        How many pairs of edges cross properly.
+
+    Examples
+    --------
+    >>> points = [(0, 0), (2, 2), (0, 2), (2, 0)]
+    >>> split_edges(points, [(0, 1), (2, 3)])
+    ([(0, 4), (4, 1), (2, 4), (4, 3)], 1)
+    >>> points[4]
+    (Fraction(1, 1), Fraction(1, 1))
+    """
+    if not edges:
+        return [], 0
+    boxes = _edge_boxes(points, edges)
+    grid = Grid(*_bounding_box(points), len(edges))
+    for k, box in enumerate(boxes):
+        grid.add_box(k, *box)
+    splitter = _Splitter(points, edges)
+    _meet_candidates(splitter, boxes, grid)
+    pieces = []
+    for k, (a, b) in enumerate(edges):
+        inside = splitter.inside.get(k)
+        if not inside:
+            pieces.append((a, b))
+            continue
+        chain = sorted(set(inside), key=points.__getitem__, reverse=points[a] > points[b])
+        chain = [a] + chain + [b]
+        pieces.extend(zip(chain, chain[1:]))
+    return pieces, splitter.crossings
