@@ -1,5 +1,13 @@
 """Independent exact oracles for the tests: plain Fraction arithmetic, no project code."""
-from fractions import Fraction
+from fractions import Fraction as _Fraction
+
+
+def Fraction(value):
+    """Exact value of a coordinate, including numpy scalars that fractions.Fraction refuses."""
+    try:
+        return _Fraction(value)
+    except TypeError:
+        return _Fraction(*value.as_integer_ratio())
 
 
 def signed_area2(ring):
@@ -54,12 +62,12 @@ def on_some_edge(point, rings):
 
 def region_area2(rings):
     """Twice the exact area of {w = 1} for a well-formed polygon: the oriented rings' signed areas."""
-    return sum((signed_area2(r) for r in oriented_rings(rings)), Fraction(0))
+    return sum((signed_area2(r) for r in oriented_rings(rings)), _Fraction(0))
 
 
 def triangles_area2(vertices, triangles):
     """Twice the exact total signed area of index triangles over exact vertices."""
-    return sum((signed_area2([vertices[i] for i in tri]) for tri in triangles), Fraction(0))
+    return sum((signed_area2([vertices[i] for i in tri]) for tri in triangles), _Fraction(0))
 
 
 TRANSFORMS = {

@@ -1,0 +1,193 @@
+"""One named case for each degeneracy of the README's behaviour table, checked by independent oracles."""
+import math
+
+import numpy as np
+import pytest
+
+from earclip_exact import triangulate
+from earclip_exact.errors import InputError, InvalidPolygonError
+from test_triangulate_properties import check
+
+SQUARE = [(0, 0), (4, 0), (4, 4), (0, 4)]
+
+
+def corners(result):
+    return {tuple(result.vertices[i]) for i in result.triangles.reshape(-1).tolist()}
+
+
+def test_closing_point_repeated_or_not():
+    open_ring = check([SQUARE])
+    closed = check([SQUARE + [SQUARE[0]]])
+    assert len(open_ring.triangles) == len(closed.triangles) == 2
+    assert len(closed.vertices) == 5  # the closing point keeps its row
+
+
+def test_consecutive_duplicates():
+    result = check([[(0, 0), (0, 0), (4, 0), (4, 0), (4, 0), (4, 4), (0, 4)]])
+    assert len(result.triangles) == 2
+
+
+def test_duplicates_far_apart_ring_touches_itself():
+    # An hourglass: the ring passes (2, 2) twice; two triangles-worth lobes touching at a point.
+    ring = [(0, 0), (4, 0), (2, 2), (4, 4), (0, 4), (2, 2)]
+    result = check([ring])
+    assert len(result.triangles) == 2
+    assert (2, 2) in corners(result)
+
+
+def test_runs_of_collinear_vertices_are_kept():
+    ring = [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (4, 4), (0, 4)]
+    result = check([ring])
+    assert {(1, 0), (2, 0), (3, 0)} <= corners(result)
+    assert len(result.triangles) == 5  # a simple polygon of 7 vertices: 7 - 2 triangles
+
+
+def test_spike_into_the_region_is_not_used():
+    ring = [(0, 0), (4, 0), (4, 2), (2, 2), (4, 2), (4, 4), (0, 4)]  # spike tip (2, 2)
+    result = check([ring])
+    assert (2, 2) not in corners(result)
+    assert (4, 2) in corners(result)
+
+
+def test_zero_width_slit_out_of_the_region():
+    ring = [(0, 0), (2, 0), (2, -3), (2, 0), (4, 0), (4, 4), (0, 4)]  # a slit poking outside
+    result = check([ring])
+    assert (2, -3) not in corners(result)
+
+
+def test_vertex_of_one_ring_on_edge_of_another():
+    result = check([SQUARE, [(2, 0), (3, 1), (1, 1)]])  # hole vertex on the outer ring's edge
+    assert (2, 0) in corners(result)
+
+
+def test_hole_touching_outer_at_vertex():
+    check([SQUARE, [(0, 0), (2, 1), (1, 2)]])
+
+
+def test_hole_touching_outer_along_edge():
+    result = check([SQUARE, [(1, 0), (3, 0), (2, 1)]])
+    assert {(1, 0), (3, 0)} <= corners(result)
+
+
+def test_holes_touching_each_other_at_a_vertex():
+    check([SQUARE, [(1, 1), (2, 1), (2, 2), (1, 2)], [(2, 2), (3, 2), (3, 3), (2, 3)]])
+
+
+def test_holes_sharing_an_edge():
+    result = check([SQUARE, [(1, 1), (2, 1), (2, 3), (1, 3)], [(2, 1), (3, 1), (3, 3), (2, 3)]])
+    assert (2, 2) not in corners(result)  # not an input point: nothing is added
+
+
+def test_self_tangent_ring():
+    # The ring touches itself at (2, 2) from inside: a notch closing at one point.
+    ring = [(0, 0), (4, 0), (4, 4), (2, 4), (2, 2), (3, 3), (1, 3), (2, 2), (2, 4), (0, 4)]
+    check([ring])
+
+
+def test_ring_of_zero_area_is_ignored():
+    result = check([SQUARE, [(1, 1), (2, 2), (3, 3), (2, 2)]])
+    assert len(result.triangles) == 2
+
+
+def test_rings_with_fewer_than_three_points():
+    result = check([SQUARE, [(1, 1)], [(2, 2), (3, 3)], []])
+    assert len(result.triangles) == 2
+
+
+def test_empty_input():
+    result = triangulate([])
+    assert result.triangles.shape == (0, 3) and result.vertices.shape == (0, 2)
+
+
+def test_empty_region():
+    result = check([[(0, 0), (1, 1), (2, 2)]])
+    assert len(result.triangles) == 0
+
+
+def test_hole_equal_to_outer_gives_empty_region():
+    result = check([SQUARE, SQUARE[::-1]])
+    assert len(result.triangles) == 0
+
+
+def test_one_ulp_off_a_line_is_decided_exactly():
+    y = math.nextafter(0.5, 1.0)
+    result = check([[(0.0, 0.0), (0.5, y), (1.0, 1.0), (0.0, 1.0)]])  # (0.5, y) is just left of y = x
+    assert len(result.triangles) == 2
+    result = check([[(0.0, 0.0), (1.0, 1.0), (0.5, y), (0.0, 1.0)]])  # ... and now a reflex dent
+    assert len(result.triangles) == 2
+
+
+def test_crossing_rings_are_rejected_with_witness():
+    with pytest.raises(InvalidPolygonError) as caught:
+        triangulate([[(0, 0), (2, 2), (2, 0), (0, 2)]])  # a bow tie
+    assert caught.value.winding in (-1, 2)
+    assert caught.value.rings == (0,)
+
+
+def test_hole_outside_outer_is_rejected():
+    with pytest.raises(InvalidPolygonError) as caught:
+        triangulate([SQUARE, [(5, 5), (6, 5), (6, 6)]])
+    assert caught.value.winding == -1
+    assert 5 < caught.value.witness[0] < 6
+
+
+def test_overlapping_holes_are_rejected():
+    with pytest.raises(InvalidPolygonError) as caught:
+        triangulate([[(0, 0), (9, 0), (9, 9), (0, 9)], [(1, 1), (4, 1), (4, 4), (1, 4)],
+                     [(2, 2), (5, 2), (5, 5), (2, 5)]])
+    assert caught.value.winding == -1
+
+
+def test_multipolygon_geojson():
+    geo = {"type": "MultiPolygon", "coordinates": [[SQUARE], [[(5, 0), (6, 0), (6, 1)]]]}
+    result = triangulate(geo)
+    assert len(result.triangles) == 3
+
+
+def test_shapely_polygon():
+    shapely = pytest.importorskip("shapely")
+    poly = shapely.Polygon(SQUARE, [[(1, 1), (2, 1), (2, 2)]])
+    result = triangulate(poly)
+    v = result.vertices
+    total = sum(abs((v[b][0] - v[a][0]) * (v[c][1] - v[a][1]) - (v[b][1] - v[a][1]) * (v[c][0] - v[a][0]))
+                for a, b, c in result.triangles) / 2
+    assert total == poly.area  # small integers: float areas are exact here
+
+
+@pytest.mark.parametrize("bad, message", [
+    ([[(0, 0), (float("nan"), 0), (1, 1)]], "not finite"),
+    ([[(0, 0), (math.inf, 0), (1, 1)]], "not finite"),
+    ([[(0, 0), ("a", 0), (1, 1)]], "not a real number"),
+    ([[(0, 0), (True, 0), (1, 1)]], "not a real number"),
+    ([[(0, 0), (1,), (1, 1)]], "2 coordinates"),
+    ([[(0, 0, 0), (1, 0, 0), (1, 1, 0)]], "2 coordinates"),
+    ([np.zeros((3, 3))], "shape"),
+    ([np.array([[0, 0], [1, 0], [np.nan, 1]])], "not finite"),
+    ([[0, 1, 2]], "pair"),
+    (42, "list of rings"),
+    ("rings", "list of rings"),
+    ({"type": "Point", "coordinates": [0, 0]}, "Point"),
+    (np.zeros((4, 2)), "wrap it in a list"),
+])
+def test_bad_input_raises_input_error(bad, message):
+    with pytest.raises(InputError, match=message):
+        triangulate(bad)
+
+
+def test_unknown_options_raise():
+    with pytest.raises(InputError):
+        triangulate([SQUARE], fill_rule="winding")
+    with pytest.raises(InputError):
+        triangulate([SQUARE], refine="yes")
+    with pytest.raises(TypeError):
+        triangulate([SQUARE], tolerance=1e-9)
+
+
+def test_exact_number_types():
+    from fractions import Fraction
+    third = Fraction(1, 3)
+    result = check([[(0, 0), (1, 0), (third, third), (0, 1)], ])
+    assert len(result.triangles) == 2
+    big = 10 ** 30
+    check([[(0, 0), (big, 0), (big, big), (0, big)], [(1, 1), (2, 1), (2, 2)]])
+    check([[(np.float32(0), np.int64(0)), (np.float64(2), 0), (1, np.int16(2))]])
