@@ -12,7 +12,7 @@ error bound NaN or infinite, so such a row is never decided by the filter.
 import numpy as np
 
 from . import _expansion
-from .core import (_HUGE, _INCIRCLE_LO, _TINY, _float_incircle_exact, _float_orient_exact,
+from .core import (_INCIRCLE_LO, _TINY, _float_incircle_exact, _float_orient_exact,
                    ccwerrboundA, iccerrboundA)
 from .errors import PredicateInputError
 
@@ -163,12 +163,14 @@ def _incircle_filter(ax, ay, bx, by, cx, cy, dx, dy, signs):
     permanent = ((np.abs(bdxcdy) + np.abs(cdxbdy)) * alift
                  + (np.abs(cdxady) + np.abs(adxcdy)) * blift
                  + (np.abs(adxbdy) + np.abs(bdxady)) * clift)
-    errbound = iccerrboundA * permanent
-    guarded = permanent <= _HUGE
-    for difference in (adx, ady, bdx, bdy, cdx, cdy):
-        magnitude = np.abs(difference)
-        guarded &= (magnitude >= _INCIRCLE_LO) | (magnitude == 0.0)
-    decided = guarded & (np.abs(det) > errbound)
+    # An infinite or NaN permanent makes the bound infinite or NaN and the row undecided, and
+    # |det| <= permanent (rounding is monotone), so no separate overflow test is needed.
+    decided = np.abs(det) > iccerrboundA * permanent
+    differences = (adx, ady, bdx, bdy, cdx, cdy)
+    if min(np.abs(difference).min(initial=np.inf) for difference in differences) < _INCIRCLE_LO:
+        for difference in differences:  # some block row has a zero or tiny difference: row by row
+            magnitude = np.abs(difference)
+            decided &= (magnitude >= _INCIRCLE_LO) | (magnitude == 0.0)
     np.copyto(signs, np.where(decided, np.sign(det), 0.0), casting="unsafe")
 
 

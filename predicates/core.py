@@ -10,7 +10,7 @@ Deviations from predicates.c, each needed for a proof that holds for every doubl
   their own guards, proved below, and the exact path decides everything outside them. This is what
   gives (0, 0), (0, 5e-324), (5e-324, 0) its true sign, NEGATIVE, where predicates.c answers 0.
 * Stages B to D (floating-point expansions) are replaced by exact integer arithmetic on the
-  significands (``_float_orient_exact``, ``_float_incircle_exact``); the batch forms add a vectorized
+  values' integer ratios (``_float_orient_exact``, ``_float_incircle_exact``); the batch forms add a vectorized
   expansion stage (``_expansion``). ARCHITECTURE.md gives the measurements behind that choice.
 
 Why the orient2d filter is sound for every pair of finite doubles
@@ -51,8 +51,6 @@ underflow follows from requiring every nonzero difference ``adx .. cdy`` to be a
 normal. (A lower bound on the permanent alone would not do: an underflowed inner product can be
 multiplied by a huge lift.) Rows outside the guard go exact.
 """
-import math
-
 from ._exact import incircle_exact, orient2d_exact, point_to_exact
 from ._sign import NEGATIVE, POSITIVE, ZERO
 
@@ -62,25 +60,33 @@ iccerrboundA = (10.0 + 96.0 * epsilon) * epsilon
 _TINY = 2.0 ** -800
 _HUGE = 1.7976931348623157e308  # the largest double: "<= _HUGE" means finite and not NaN
 _INCIRCLE_LO = 2.0 ** -240
-_frexp = math.frexp
-_SCALE53 = 9007199254740992.0  # 2**53
 
 
 def _scaled_integers(values):
     """Finite doubles as integers sharing one power-of-two scale (the same positive factor for all).
 
-    Each double is m * 2**(e - 53) with an integer m of at most 53 bits (``frexp``); shifting every
-    m to the smallest exponent present turns a polynomial in the values into an integer one with the
-    same sign, evaluated without rounding.
+    Each double is n / 2**k exactly (``as_integer_ratio``, the denominator a power of two);
+    multiplying all of them by the largest 2**K present turns a polynomial in the values into an
+    integer one with the same sign, evaluated without rounding.
     """
-    parts = [_frexp(v) for v in values]
-    emin = min([e for f, e in parts if f], default=0)
-    return [int(f * _SCALE53) << (e - emin) if f else 0 for f, e in parts]
+    ratios = [v.as_integer_ratio() for v in values]
+    k = max([d for _, d in ratios]).bit_length()
+    return [n << (k - d.bit_length()) for n, d in ratios]
 
 
 def _float_orient_exact(ax, ay, bx, by, cx, cy):
-    """Exact orientation sign of six finite Python floats, in Python integers."""
-    ax, ay, bx, by, cx, cy = _scaled_integers((ax, ay, bx, by, cx, cy))
+    """Exact orientation sign of six finite Python floats, in Python integers.
+
+    ``_scaled_integers`` unrolled: this is the scalar fallback of the hot path, and the loop-free
+    form measured 1.4 us against 2.2 us per call (benchmarks/bench_predicates.py).
+    """
+    (n1, d1), (n2, d2), (n3, d3), (n4, d4), (n5, d5), (n6, d6) = (
+        ax.as_integer_ratio(), ay.as_integer_ratio(), bx.as_integer_ratio(),
+        by.as_integer_ratio(), cx.as_integer_ratio(), cy.as_integer_ratio())
+    k = max(d1, d2, d3, d4, d5, d6).bit_length()
+    ax, ay = n1 << (k - d1.bit_length()), n2 << (k - d2.bit_length())
+    bx, by = n3 << (k - d3.bit_length()), n4 << (k - d4.bit_length())
+    cx, cy = n5 << (k - d5.bit_length()), n6 << (k - d6.bit_length())
     det = (ax - cx) * (by - cy) - (ay - cy) * (bx - cx)
     return POSITIVE if det > 0 else (NEGATIVE if det < 0 else ZERO)
 
@@ -206,7 +212,13 @@ def incircle(a, b, c, d):
             permanent = ((abs(bdxcdy) + abs(cdxbdy)) * alift
                          + (abs(cdxady) + abs(adxcdy)) * blift
                          + (abs(adxbdy) + abs(bdxady)) * clift)
-            if permanent <= _HUGE and _has_no_tiny_difference(adx, ady, bdx, bdy, cdx, cdy):
+            if permanent <= _HUGE and not (  # the no-underflow guard: no nonzero |difference| < 2**-240
+                    (adx and -_INCIRCLE_LO < adx < _INCIRCLE_LO)
+                    or (ady and -_INCIRCLE_LO < ady < _INCIRCLE_LO)
+                    or (bdx and -_INCIRCLE_LO < bdx < _INCIRCLE_LO)
+                    or (bdy and -_INCIRCLE_LO < bdy < _INCIRCLE_LO)
+                    or (cdx and -_INCIRCLE_LO < cdx < _INCIRCLE_LO)
+                    or (cdy and -_INCIRCLE_LO < cdy < _INCIRCLE_LO)):
                 errbound = iccerrboundA * permanent
                 if det > errbound:
                     return POSITIVE
@@ -218,14 +230,6 @@ def incircle(a, b, c, d):
         pass
     return incircle_exact(point_to_exact(a, "a"), point_to_exact(b, "b"),
                           point_to_exact(c, "c"), point_to_exact(d, "d"))
-
-
-def _has_no_tiny_difference(*differences):
-    """True when every difference is 0 or at least _INCIRCLE_LO in magnitude (the incircle guard)."""
-    for d in differences:
-        if d and -_INCIRCLE_LO < d < _INCIRCLE_LO:
-            return False
-    return True
 
 
 __all__ = ["orient2d", "incircle", "ccwerrboundA", "iccerrboundA", "epsilon"]
