@@ -136,29 +136,29 @@ def orient2d(a, b, c):
         ax, ay = a
         bx, by = b
         cx, cy = c
-        if (type(ax) is float and type(ay) is float and type(bx) is float
-                and type(by) is float and type(cx) is float and type(cy) is float):
-            detleft = (ax - cx) * (by - cy)
-            detright = (ay - cy) * (bx - cx)
-            det = detleft - detright
-            detsum = abs(detleft) + abs(detright)
-            if _TINY <= detsum <= _HUGE:
-                if det > ccwerrboundA * detsum:
-                    return POSITIVE
-                if -det > ccwerrboundA * detsum:
-                    return NEGATIVE
-            if det - det == 0.0:  # det finite, so every input was finite (inf and NaN propagate)
-                return _float_orient_exact(ax, ay, bx, by, cx, cy)
     except (TypeError, ValueError):
-        pass  # the exact path below names the bad argument
+        ax = None  # not three pairs: the exact path below names the bad argument
+    if (type(ax) is float and type(ay) is float and type(bx) is float
+            and type(by) is float and type(cx) is float and type(cy) is float):
+        detleft = (ax - cx) * (by - cy)
+        detright = (ay - cy) * (bx - cx)
+        det = detleft - detright
+        detsum = abs(detleft) + abs(detright)
+        if _TINY <= detsum <= _HUGE:
+            if det > ccwerrboundA * detsum:
+                return POSITIVE
+            if -det > ccwerrboundA * detsum:
+                return NEGATIVE
+        if det - det == 0.0:  # det finite, so every input was finite (inf and NaN propagate)
+            return _float_orient_exact(ax, ay, bx, by, cx, cy)
     return orient2d_exact(point_to_exact(a, "a"), point_to_exact(b, "b"), point_to_exact(c, "c"))
 
 
 def incircle(a, b, c, d):
     """POSITIVE when d lies strictly inside the circle through a, b, c (given counter-clockwise).
 
-    NEGATIVE when d lies strictly outside, ZERO when the four points are cocircular (or a, b, c are
-    collinear and d is on their line). If a, b, c are clockwise the sign is reversed, as in Shewchuk's
+    NEGATIVE when d lies strictly outside, ZERO when the four points are cocircular (also when a, b,
+    c are collinear and d is on their line, and when two of a, b, c coincide). If a, b, c are clockwise the sign is reversed, as in Shewchuk's
     ``incircle``.
 
     Parameters
@@ -189,45 +189,45 @@ def incircle(a, b, c, d):
         bx, by = b
         cx, cy = c
         dx, dy = d
-        if (type(ax) is float and type(ay) is float and type(bx) is float and type(by) is float
-                and type(cx) is float and type(cy) is float and type(dx) is float
-                and type(dy) is float):
-            adx = ax - dx
-            bdx = bx - dx
-            cdx = cx - dx
-            ady = ay - dy
-            bdy = by - dy
-            cdy = cy - dy
-            bdxcdy = bdx * cdy
-            cdxbdy = cdx * bdy
-            alift = adx * adx + ady * ady
-            cdxady = cdx * ady
-            adxcdy = adx * cdy
-            blift = bdx * bdx + bdy * bdy
-            adxbdy = adx * bdy
-            bdxady = bdx * ady
-            clift = cdx * cdx + cdy * cdy
-            det = (alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy)
-                   + clift * (adxbdy - bdxady))
-            permanent = ((abs(bdxcdy) + abs(cdxbdy)) * alift
-                         + (abs(cdxady) + abs(adxcdy)) * blift
-                         + (abs(adxbdy) + abs(bdxady)) * clift)
-            if permanent <= _HUGE and not (  # the no-underflow guard: no nonzero |difference| < 2**-240
-                    (adx and -_INCIRCLE_LO < adx < _INCIRCLE_LO)
-                    or (ady and -_INCIRCLE_LO < ady < _INCIRCLE_LO)
-                    or (bdx and -_INCIRCLE_LO < bdx < _INCIRCLE_LO)
-                    or (bdy and -_INCIRCLE_LO < bdy < _INCIRCLE_LO)
-                    or (cdx and -_INCIRCLE_LO < cdx < _INCIRCLE_LO)
-                    or (cdy and -_INCIRCLE_LO < cdy < _INCIRCLE_LO)):
-                errbound = iccerrboundA * permanent
-                if det > errbound:
-                    return POSITIVE
-                if -det > errbound:
-                    return NEGATIVE
-            if det - det == 0.0:  # det finite, so every input was finite
-                return _float_incircle_exact(ax, ay, bx, by, cx, cy, dx, dy)
     except (TypeError, ValueError):
-        pass
+        ax = None  # not four pairs: the exact path below names the bad argument
+    if (type(ax) is float and type(ay) is float and type(bx) is float and type(by) is float
+            and type(cx) is float and type(cy) is float and type(dx) is float
+            and type(dy) is float):
+        adx = ax - dx
+        bdx = bx - dx
+        cdx = cx - dx
+        ady = ay - dy
+        bdy = by - dy
+        cdy = cy - dy
+        bdxcdy = bdx * cdy
+        cdxbdy = cdx * bdy
+        alift = adx * adx + ady * ady
+        cdxady = cdx * ady
+        adxcdy = adx * cdy
+        blift = bdx * bdx + bdy * bdy
+        adxbdy = adx * bdy
+        bdxady = bdx * ady
+        clift = cdx * cdx + cdy * cdy
+        det = (alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy)
+               + clift * (adxbdy - bdxady))
+        permanent = ((abs(bdxcdy) + abs(cdxbdy)) * alift
+                     + (abs(cdxady) + abs(adxcdy)) * blift
+                     + (abs(adxbdy) + abs(bdxady)) * clift)
+        if permanent <= _HUGE and not (  # the no-underflow guard: no nonzero |difference| < 2**-240
+                (adx and -_INCIRCLE_LO < adx < _INCIRCLE_LO)
+                or (ady and -_INCIRCLE_LO < ady < _INCIRCLE_LO)
+                or (bdx and -_INCIRCLE_LO < bdx < _INCIRCLE_LO)
+                or (bdy and -_INCIRCLE_LO < bdy < _INCIRCLE_LO)
+                or (cdx and -_INCIRCLE_LO < cdx < _INCIRCLE_LO)
+                or (cdy and -_INCIRCLE_LO < cdy < _INCIRCLE_LO)):
+            errbound = iccerrboundA * permanent
+            if det > errbound:
+                return POSITIVE
+            if -det > errbound:
+                return NEGATIVE
+        if det - det == 0.0:  # det finite, so every input was finite
+            return _float_incircle_exact(ax, ay, bx, by, cx, cy, dx, dy)
     return incircle_exact(point_to_exact(a, "a"), point_to_exact(b, "b"),
                           point_to_exact(c, "c"), point_to_exact(d, "d"))
 
