@@ -91,6 +91,8 @@ def read_coordinates(obj, where):
         return read_exact(raw.tolist(), where)
     if kind == "O":
         return read_exact(raw.tolist(), where)
+    if kind in "US":
+        raise InputError("a coordinate is not a real number (text)", where)
     raise InputError(f"coordinates of type {raw.dtype} are not numbers", where)
 
 

@@ -1,0 +1,193 @@
+"""Drawing a polygon and its triangles as SVG text, with the validator's defects highlighted.
+
+Pure text output, no dependency. Coordinates are drawn as floats (this is a picture; nothing is
+decided here). The y axis points up, as in the data.
+"""
+from html import escape
+
+import numpy as np
+
+from .validate_input import build_problem
+
+STYLE = {  # what each defect looks like, and its legend label
+    "triangle": ("#dbe9f6", "#7a9cc6", "triangle"),
+    "clockwise_triangle": ("#f5a623", "#b8741a", "clockwise triangle"),
+    "zero_area_triangle": ("none", "#d0021b", "zero-area triangle"),
+    "overlap": ("#e0301e", "#8b0000", "overlapping triangles"),
+    "outside_region": ("#8b572a", "#5a3a1a", "triangle outside the region"),
+    "gap": ("none", "#e91e63", "gap (uncovered boundary piece)"),
+    "excess": ("none", "#00acc1", "excess (covered twice / outside)"),
+    "boundary_mismatch": ("none", "#9013fe", "boundary mismatch"),
+    "t_junction": ("#2e7d32", "#1b5e20", "T-junction (input vertex inside an edge)"),
+    "steiner_point": ("#1565c0", "#0d47a1", "Steiner point (not an input vertex)"),
+    "ill_formed_input": ("#ff0000", "#000000", "ill-formed input witness (w not 0 or 1)"),
+    "ring": ("none", "#000000", "ring (outer / hole)"),
+}
+
+
+def render_svg(rings, triangles=None, report=None, *, vertices=None, width=800, title=None,
+               check=True):
+    """Return an SVG picture of the rings and triangles, defects highlighted, with a legend.
+
+    Parameters
+    ----------
+    rings : list of rings
+        As for ``validate``.
+    triangles : array_like, optional
+        Any form ``validate`` accepts (indices, flat indices, coordinate triples).
+    report : ValidationReport, optional
+        The defects to highlight. When omitted and ``check`` is true, the triangles are validated.
+    vertices : array_like, optional
+        The coordinates the triangle indices refer to, as for ``validate``.
+    width : int
+        Width of the drawing in pixels (the height follows the aspect ratio).
+    title : str, optional
+        A line of text drawn at the top.
+
+    Returns
+    -------
+    str
+        A complete SVG document.
+
+    Examples
+    --------
+    >>> svg = render_svg([[[0, 0], [2, 0], [2, 2], [0, 2]]], [[0, 1, 2]])
+    >>> svg.startswith("<svg") and "gap" in svg
+    True
+    """
+    problem = build_problem(rings, triangles, vertices)
+    if report is None and check and triangles is not None:
+        from .validate import validate
+        report = validate(rings, triangles, vertices)
+    xy = problem.xy
+    ring_paths = [xy[ids] for ids in problem.rings if len(ids)]
+    tri_xy = xy[problem.triangles] if len(problem.triangles) else np.zeros((0, 3, 2))
+    frame = Frame(xy.reshape(-1, 2), width)
+    body, used = [], {"ring"}
+    if len(tri_xy):
+        used.add("triangle")
+        body.append(draw_triangles(frame, tri_xy, "triangle", width=0.6))
+    defects = list(report.defects) + list(report.t_junctions) if report is not None else []
+    if report is not None and not any(d.kind == "steiner_point" for d in defects):
+        defects += list(report.steiner_points)
+    body.append(draw_rings(frame, ring_paths))
+    for defect in defects:
+        mark = draw_defect(frame, defect, tri_xy)
+        if mark:
+            body.append(mark)
+            used.add(defect.kind)
+    head = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{frame.width}" '
+            f'height="{frame.height + legend_height(used)}" viewBox="0 0 {frame.width} '
+            f'{frame.height + legend_height(used)}" font-family="sans-serif" font-size="12">',
+            f'<rect width="100%" height="100%" fill="white"/>']
+    if title:
+        head.append(f'<text x="8" y="16" font-size="14">{escape(title)}</text>')
+    if report is not None:
+        verdict = ("valid" + (", conforming" if report.conforming else ", not conforming")
+                   if report.valid else "INVALID")
+        head.append(f'<text x="{frame.width - 8}" y="16" text-anchor="end" font-size="14">'
+                    f'{escape(verdict)}</text>')
+    return "\n".join(head + body + [draw_legend(frame, used, defects), "</svg>"]) + "\n"
+
+
+class Frame:
+    """The map from data coordinates to picture coordinates (y flipped, margins kept)."""
+
+    margin = 24
+
+    def __init__(self, points, width):
+        if len(points):
+            lo, hi = points.min(axis=0), points.max(axis=0)
+        else:
+            lo, hi = np.zeros(2), np.ones(2)
+        span = np.maximum(hi - lo, 0)
+        extent = float(max(span.max(), 1e-300)) if span.max() > 0 else 1.0
+        self.lo, self.extent = lo, extent
+        inner = width - 2 * self.margin
+        self.scale = inner / extent
+        self.width = int(width)
+        self.height = int(round(float(span[1]) * self.scale)) + 2 * self.margin + 8
+        self.top = float(hi[1]) if len(points) else 1.0
+
+    def x(self, value):
+        return self.margin + (float(value) - float(self.lo[0])) * self.scale
+
+    def y(self, value):
+        return self.margin + 8 + (self.top - float(value)) * self.scale
+
+    def point(self, p):
+        return f"{self.x(p[0]):.2f},{self.y(p[1]):.2f}"
+
+
+def draw_triangles(frame, tri_xy, kind, width=1.0, opacity=1.0):
+    fill, stroke, _ = STYLE[kind]
+    paths = " ".join("M" + " L".join(frame.point(p) for p in tri) + " Z" for tri in tri_xy)
+    return (f'<path d="{paths}" fill="{fill}" fill-opacity="{opacity}" stroke="{stroke}" '
+            f'stroke-width="{width}" stroke-linejoin="round"/>')
+
+
+def draw_rings(frame, ring_paths):
+    out = []
+    for k, ring in enumerate(ring_paths):
+        d = "M" + " L".join(frame.point(p) for p in ring) + " Z"
+        dash = "" if k == 0 else ' stroke-dasharray="5,3"'
+        out.append(f'<path d="{d}" fill="none" stroke="#000" stroke-width="1.6"{dash}/>')
+    return "\n".join(out)
+
+
+def draw_defect(frame, defect, tri_xy):
+    """The SVG element marking one defect, or None for kinds that have no picture."""
+    kind = defect.kind
+    fill, stroke, label = STYLE.get(kind, ("none", "#ff00ff", kind))
+    note = f"<title>{escape(str(defect))}</title>"
+    if kind in ("clockwise_triangle", "outside_region"):
+        return draw_triangles(frame, tri_xy[[defect.triangle]], kind, width=1.5, opacity=0.8)[:-2] + f">{note}</path>"
+    if kind == "zero_area_triangle":
+        pts = " ".join(frame.point(p) for p in defect.corners)
+        return (f'<polyline points="{pts}" fill="none" stroke="{stroke}" stroke-width="3">{note}</polyline>'
+                + "".join(circle(frame, p, 3, stroke) for p in defect.corners))
+    if kind == "overlap":
+        return draw_triangles(frame, tri_xy[list(defect.triangles)], kind, width=1.2, opacity=0.45)[:-2] + f">{note}</path>"
+    if kind in ("gap", "excess", "boundary_mismatch"):
+        a, b = defect.start, defect.end
+        return (f'<line x1="{frame.x(a[0]):.2f}" y1="{frame.y(a[1]):.2f}" x2="{frame.x(b[0]):.2f}" '
+                f'y2="{frame.y(b[1]):.2f}" stroke="{stroke}" stroke-width="4" stroke-opacity="0.75" '
+                f'stroke-linecap="round">{note}</line>')
+    if kind == "t_junction":
+        return circle(frame, defect.point, 5, fill, note)
+    if kind == "steiner_point":
+        x, y = frame.x(defect.point[0]), frame.y(defect.point[1])
+        return f'<rect x="{x - 3:.2f}" y="{y - 3:.2f}" width="6" height="6" fill="{fill}">{note}</rect>'
+    if kind == "ill_formed_input":
+        x, y = frame.x(defect.witness[0]), frame.y(defect.witness[1])
+        return (f'<path d="M{x - 7:.2f},{y - 7:.2f} L{x + 7:.2f},{y + 7:.2f} M{x - 7:.2f},{y + 7:.2f} '
+                f'L{x + 7:.2f},{y - 7:.2f}" stroke="{fill}" stroke-width="3">{note}</path>')
+    return None
+
+
+def circle(frame, p, radius, color, note=""):
+    return (f'<circle cx="{frame.x(p[0]):.2f}" cy="{frame.y(p[1]):.2f}" r="{radius}" fill="{color}" '
+            f'fill-opacity="0.85">{note}</circle>')
+
+
+def legend_height(used):
+    return 20 * len(used) + 12
+
+
+def draw_legend(frame, used, defects):
+    counts = {}
+    for d in defects:
+        counts[d.kind] = counts.get(d.kind, 0) + 1
+    out, y = [], frame.height + 6
+    for kind in STYLE:
+        if kind not in used:
+            continue
+        fill, stroke, label = STYLE[kind]
+        swatch_fill = fill if fill != "none" else "white"
+        out.append(f'<rect x="{frame.margin}" y="{y}" width="14" height="14" fill="{swatch_fill}" '
+                   f'stroke="{stroke}" stroke-width="2"/>')
+        suffix = f" ({counts[kind]})" if kind in counts else ""
+        out.append(f'<text x="{frame.margin + 22}" y="{y + 12}">{escape(label + suffix)}</text>')
+        y += 20
+    return "\n".join(out)
+
