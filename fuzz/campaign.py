@@ -1,0 +1,259 @@
+"""The fuzzing loop: draw cases, run the target, judge them exactly, shrink failures, save them.
+
+A campaign is a sequence of hypothesis rounds (each ``ROUND_EXAMPLES`` cases, seeded from the
+campaign seed) until the time budget is spent. Inside a round, a case whose primary defect kind is
+new (fewer than ``per_kind`` examples saved) raises ``Finding``; hypothesis then shrinks it,
+accepting only smaller cases that keep that primary kind, and the shrunk case is written to the
+corpus as ``KIND-FAMILY-HASH.json`` (the rings) and ``KIND-FAMILY-HASH.meta.json`` (target, kinds,
+seed, family, the command to reproduce it). Shrinking stops after ``shrink_seconds``, keeping the
+smallest case found so far.
+"""
+import hashlib
+import json
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+
+from .families import ILL_FORMED_FAMILIES
+from .judge import judge, primary_kind
+from .targets import Target
+
+ROUND_EXAMPLES = 200
+
+
+class Finding(Exception):
+    """Raised inside a hypothesis round for a failing case, so that hypothesis shrinks it."""
+
+    def __init__(self, family, rings, kinds):
+        self.family, self.rings, self.kinds = family, rings, kinds
+        super().__init__(f"{primary_kind(kinds)} on a {family} polygon")
+
+
+@dataclass
+class Tally:
+    """Counts of one campaign: cases run, failing cases by primary kind, files written."""
+
+    cases: int = 0
+    failing: int = 0
+    by_kind: dict = field(default_factory=dict)
+    saved: list = field(default_factory=list)
+    saved_by_kind: dict = field(default_factory=dict)
+    flaky: int = 0
+
+    def add(self, kinds):
+        self.cases += 1
+        if kinds:
+            self.failing += 1
+            kind = primary_kind(kinds)
+            self.by_kind[kind] = self.by_kind.get(kind, 0) + 1
+
+    def line(self, target, left):
+        kinds = ", ".join(f"{k}: {n}" for k, n in sorted(self.by_kind.items()))
+        return (f"[{target}] {self.cases} cases, {self.failing} failing ({kinds or 'none'}), "
+                f"{len(self.saved)} saved, {max(0, left):.0f} s left")
+
+
+def case_name(family, rings, kinds):
+    digest = hashlib.sha1(json.dumps(rings_to_json(rings)).encode()).hexdigest()[:8]
+    return f"{primary_kind(kinds).replace(':', '_')}-{family}-{digest}"
+
+
+def rings_to_json(rings):
+    return [[list(p) for p in ring] for ring in rings]
+
+
+def save_case(out_dir, target, family, rings, kinds, seed):
+    """Write one failing case (rings and description) to ``out_dir``; return the rings file path."""
+    os.makedirs(out_dir, exist_ok=True)
+    name = case_name(family, rings, kinds)
+    path = os.path.join(out_dir, name + ".json")
+    with open(path, "w", encoding="utf-8") as handle:
+        json.dump(rings_to_json(rings), handle)
+        handle.write("\n")
+    meta = {"target": target, "kinds": list(kinds), "primary": primary_kind(kinds), "family": family,
+            "seed": seed, "rings": len(rings), "vertices": sum(len(r) for r in rings),
+            "reproduce": f"python -m fuzz replay {path} --target {target}"}
+    with open(os.path.join(out_dir, name + ".meta.json"), "w", encoding="utf-8") as handle:
+        json.dump(meta, handle, indent=1)
+        handle.write("\n")
+    return path
+
+
+def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None, per_kind=3,
+                 shrink_seconds=60.0, timeout=10.0, memory_mb=2048, progress=sys.stderr):
+    """Fuzz one target for ``seconds``; save each new failure, shrunk; return the ``Tally``.
+
+    Parameters
+    ----------
+    target_name : str
+        A target of ``fuzz.targets`` (``earclip_exact``, a peer, or ``module:function``).
+    families : list of str, optional
+        Strategy families to draw from (all well-formed ones by default).
+    out_dir : str, optional
+        Where failures go; ``fuzz/corpus/TARGET`` by default.
+    per_kind : int
+        At most this many shrunk examples are saved per primary defect kind.
+    progress : file or None
+        Where the progress line goes (standard error by default).
+    """
+    from hypothesis import HealthCheck, Phase, Verbosity, given, settings
+    from hypothesis import seed as hypothesis_seed
+    from hypothesis.errors import Flaky
+
+    from .strategies import cases, check_families
+    families = check_families(families)
+    out_dir = out_dir or os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus",
+                                      target_name.replace(":", "_"))
+    tally = Tally()
+    deadline = time.monotonic() + seconds
+    last_print = [0.0]
+
+    live = progress is not None and progress.isatty()
+
+    def show(force=False):
+        now = time.monotonic()
+        if progress is not None and (force or now - last_print[0] > (0.5 if live else 10)):
+            last_print[0] = now
+            line = tally.line(target_name, deadline - now)
+            progress.write("\r" + line + " " * 4 if live else line + "\n")
+            progress.flush()
+
+    with Target(target_name, timeout=timeout, memory_mb=memory_mb) as target:
+        round_number = 0
+        while time.monotonic() < deadline:
+            state = {"kind": None, "since": None, "failing": {}}
+
+            @settings(max_examples=ROUND_EXAMPLES, deadline=None, database=None,
+                      suppress_health_check=list(HealthCheck), report_multiple_bugs=False,
+                      phases=(Phase.generate, Phase.shrink), verbosity=Verbosity.quiet)
+            @hypothesis_seed(seed * 100003 + round_number)
+            @given(cases(families))
+            def one_round(case):
+                family, rings = case
+                key = json.dumps(rings_to_json(rings))
+                shrinking = state["kind"] is not None
+                if shrinking and time.monotonic() - state["since"] > shrink_seconds:
+                    if key in state["failing"]:  # keep the smallest failure reproducible
+                        raise Finding(family, rings, state["failing"][key])
+                    return
+                if not shrinking and time.monotonic() >= deadline:
+                    return
+                kinds = judge(rings, target.run(rings), family)
+                if not shrinking:
+                    tally.add(kinds)
+                show()
+                if not kinds:
+                    return
+                kind = primary_kind(kinds)
+                if shrinking and kind != state["kind"]:
+                    return
+                if not shrinking and tally.saved_by_kind.get(kind, 0) >= per_kind:
+                    return
+                if not shrinking:
+                    state["kind"], state["since"] = kind, time.monotonic()
+                state["failing"][key] = kinds
+                raise Finding(family, rings, kinds)
+
+            try:
+                one_round()
+            except Flaky:  # a target that answers differently on the same input: go on
+                tally.flaky += 1
+            except Finding as found:
+                kind = primary_kind(found.kinds)
+                rings, kinds = reduce_case(target, found.family, found.rings, found.kinds,
+                                           time.monotonic() + shrink_seconds)
+                path = save_case(out_dir, target_name, found.family, rings, kinds, seed)
+                tally.saved.append(path)
+                tally.saved_by_kind[kind] = tally.saved_by_kind.get(kind, 0) + 1
+            round_number += 1
+    show(force=True)
+    if live:
+        progress.write("\n")
+    return tally
+
+
+def is_well_formed(rings):
+    """Whether the rings define a region under the strict rule, by the exact validator."""
+    from earclip_exact.validate import validate
+    try:
+        report = validate(rings_to_json(rings), [])
+    except ValueError:
+        return False
+    return not any(d.kind == "ill_formed_input" for d in report.defects)
+
+
+def smaller_cases(rings):
+    """Yield the rings with one hole removed, then with one vertex removed (rings keep 3)."""
+    for k in range(len(rings) - 1, 0, -1):
+        yield rings[:k] + rings[k + 1:]
+    for k, ring in enumerate(rings):
+        if len(ring) > 3:
+            for v in range(len(ring)):
+                yield rings[:k] + [ring[:v] + ring[v + 1:]] + rings[k + 1:]
+
+
+def reduce_case(target, family, rings, kinds, deadline):
+    """Greedily delete holes and vertices while the case stays well formed and keeps its kind.
+
+    Hypothesis shrinks the draws of the strategies; this shrinks the polygon itself, which finds
+    what the construction cannot remove (a guard vertex, a hole that plays no part).
+    """
+    kind = primary_kind(kinds)
+    if family in ILL_FORMED_FAMILIES or kind == "timeout":
+        return rings, kinds
+    rings = [[tuple(p) for p in ring] for ring in rings]
+    progress = True
+    while progress and time.monotonic() < deadline:
+        progress = False
+        for candidate in smaller_cases(rings):
+            if time.monotonic() >= deadline:
+                break
+            if not is_well_formed(candidate):
+                continue
+            got = judge(candidate, target.run(candidate), family)
+            if got and primary_kind(got) == kind:
+                rings, kinds, progress = candidate, got, True
+                break
+    return rings, kinds
+
+
+def corpus_files(path):
+    """Return the rings files of a corpus directory (or the one file given), sorted."""
+    if os.path.isfile(path):
+        return [path]
+    return sorted(os.path.join(path, f) for f in os.listdir(path)
+                  if f.endswith(".json") and not f.endswith(".meta.json"))
+
+
+def read_meta(path):
+    meta_path = path[:-len(".json")] + ".meta.json"
+    if os.path.exists(meta_path):
+        with open(meta_path, encoding="utf-8") as handle:
+            return json.load(handle)
+    return {}
+
+
+def replay(path, target_name=None, timeout=10.0, memory_mb=2048):
+    """Replay a corpus (directory or file); return a list of ``(file, target, kinds)``.
+
+    The target is ``target_name`` if given, else the one in each case's description, else the
+    name of the directory.
+    """
+    results = []
+    targets = {}
+    try:
+        for file in corpus_files(path):
+            meta = read_meta(file)
+            name = target_name or meta.get("target") or os.path.basename(os.path.dirname(os.path.abspath(file)))
+            if name not in targets:
+                targets[name] = Target(name, timeout=timeout, memory_mb=memory_mb)
+            with open(file, encoding="utf-8") as handle:
+                rings = json.load(handle)
+            family = meta.get("family")
+            kinds = judge(rings, targets[name].run(rings), family if family in ILL_FORMED_FAMILIES else None)
+            results.append((file, name, kinds))
+    finally:
+        for target in targets.values():
+            target.close()
+    return results
