@@ -10,8 +10,8 @@ Deviations from predicates.c, each needed for a proof that holds for every doubl
   their own guards, proved below, and the exact path decides everything outside them. This is what
   gives (0, 0), (0, 5e-324), (5e-324, 0) its true sign, NEGATIVE, where predicates.c answers 0.
 * Stages B to D (floating-point expansions) are replaced by exact integer arithmetic on the
-  values' integer ratios (``_float_orient_exact``, ``_float_incircle_exact``); the batch forms add a vectorized
-  expansion stage (``_expansion``). ARCHITECTURE.md gives the measurements behind that choice.
+  values' integer ratios (``_float_orient_exact``, ``_float_incircle_exact``); the batch forms
+  add a vectorized expansion stage (``_expansion``). ARCHITECTURE.md gives the measurements.
 
 Why the orient2d filter is sound for every pair of finite doubles
 -----------------------------------------------------------------
@@ -29,12 +29,14 @@ returns POSITIVE only when D > B with ``_TINY`` = 2**-800 <= S <= ``_HUGE`` = th
    |d| <= v and |h| <= 2**-1075. S >= 2**-800 and e*S >= 2**-852 are normal, so S and B carry
    relative errors only, and a subtraction (D) never carries an h.
 3. Bound. With c = (1 + v)**3 - 1 and M = |L| + |R|: |L - x*y| <= c*|x*y| + |h_L| and
-   |x*y| <= (|L| + |h_L|) / (1 - v)**3, so |(L - R) - T| <= E = c/(1 - v)**3 * (M + 2h) + 2h,
-   h = 2**-1075. Rounding is monotone and B is a double, so D > B implies L - R > B >=
-   ccwerrboundA * (1 - v)**2 * M. Hence T > M*K - 2h*(1 + c/(1 - v)**3) with
-   K = ccwerrboundA*(1 - v)**2 - c/(1 - v)**3, and K > 0.99 u**2 (computed exactly in
-   tests/test_predicates_core.py). M >= S/(1 + v) > 2**-801 gives M*K > 2**-907, while the
-   underflow term is below 2**-1073: T > 0. The NEGATIVE branch is the mirror image.
+   |x*y| <= |L - h_L| / (1 - v)**3 <= (|L| + h) / (1 - v)**3 with h = 2**-1075, so
+   |(L - R) - T| <= E = c/(1 - v)**3 * (M + 2h) + 2h. Rounding is monotone and B is a double, so
+   D > B implies L - R > B (were L - R <= B, then D = fl(L - R) <= B), and
+   B >= ccwerrboundA * S * (1 - v) >= ccwerrboundA * (1 - v)**2 * M. Hence
+   T >= (L - R) - E > M*K - 2h*(1 + c/(1 - v)**3) with K = ccwerrboundA*(1 - v)**2 - c/(1 - v)**3,
+   and K > 0.99 u**2 (checked exactly with Fractions in tests/test_predicates_core.py).
+   M >= S/(1 + v) > 2**-801 gives M*K > 2**-908, while the underflow term is below 2**-1073:
+   T > 0. The NEGATIVE branch (-D > B) is the mirror image.
 
 The guard costs nothing on the fast path: it is one chained comparison, and ``_HUGE`` being the
 largest double, every input whose products stay finite is filtered (coordinates up to ~1e154).
