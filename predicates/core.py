@@ -64,23 +64,13 @@ _HUGE = 1.7976931348623157e308  # the largest double: "<= _HUGE" means finite an
 _INCIRCLE_LO = 2.0 ** -240
 
 
-def _scaled_integers(values):
-    """Finite doubles as integers sharing one power-of-two scale (the same positive factor for all).
-
-    Each double is n / 2**k exactly (``as_integer_ratio``, the denominator a power of two);
-    multiplying all of them by the largest 2**K present turns a polynomial in the values into an
-    integer one with the same sign, evaluated without rounding.
-    """
-    ratios = [v.as_integer_ratio() for v in values]
-    k = max([d for _, d in ratios]).bit_length()
-    return [n << (k - d.bit_length()) for n, d in ratios]
-
-
 def _float_orient_exact(ax, ay, bx, by, cx, cy):
     """Exact orientation sign of six finite Python floats, in Python integers.
 
-    ``_scaled_integers`` unrolled: this is the scalar fallback of the hot path, and the loop-free
-    form measured 1.4 us against 2.2 us per call (benchmarks/bench_predicates.py).
+    Each double is n / d exactly (``as_integer_ratio``, d a power of two); multiplying all of
+    them by the largest d present (shifting n left by the difference of bit lengths) turns the
+    determinant into an integer one with the same sign, evaluated without rounding. Unrolled on
+    purpose: a loop over the values measured 2.2 us per call against 1.4 us for this form.
     """
     (n1, d1), (n2, d2), (n3, d3), (n4, d4), (n5, d5), (n6, d6) = (
         ax.as_integer_ratio(), ay.as_integer_ratio(), bx.as_integer_ratio(),
@@ -94,11 +84,15 @@ def _float_orient_exact(ax, ay, bx, by, cx, cy):
 
 
 def _float_incircle_exact(ax, ay, bx, by, cx, cy, dx, dy):
-    """Exact incircle sign of eight finite Python floats, in Python integers."""
-    ax, ay, bx, by, cx, cy, dx, dy = _scaled_integers((ax, ay, bx, by, cx, cy, dx, dy))
-    adx, ady = ax - dx, ay - dy
-    bdx, bdy = bx - dx, by - dy
-    cdx, cdy = cx - dx, cy - dy
+    """Exact incircle sign of eight finite Python floats, in Python integers (as in _float_orient_exact)."""
+    (n1, d1), (n2, d2), (n3, d3), (n4, d4), (n5, d5), (n6, d6), (n7, d7), (n8, d8) = (
+        ax.as_integer_ratio(), ay.as_integer_ratio(), bx.as_integer_ratio(), by.as_integer_ratio(),
+        cx.as_integer_ratio(), cy.as_integer_ratio(), dx.as_integer_ratio(), dy.as_integer_ratio())
+    k = max(d1, d2, d3, d4, d5, d6, d7, d8).bit_length()
+    dx, dy = n7 << (k - d7.bit_length()), n8 << (k - d8.bit_length())
+    adx, ady = (n1 << (k - d1.bit_length())) - dx, (n2 << (k - d2.bit_length())) - dy
+    bdx, bdy = (n3 << (k - d3.bit_length())) - dx, (n4 << (k - d4.bit_length())) - dy
+    cdx, cdy = (n5 << (k - d5.bit_length())) - dx, (n6 << (k - d6.bit_length())) - dy
     det = ((adx * adx + ady * ady) * (bdx * cdy - cdx * bdy)
            + (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy)
            + (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady))
