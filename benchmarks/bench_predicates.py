@@ -147,7 +147,8 @@ def main(argv=None):
                  f"naive numpy {t_knaive / kn * 1e9:.1f} ns/row; ratio {t_kbatch / t_knaive:.0f}"))
     rows.append(("  rows needing the exact path", f"{kshare:.3f}", f"of {kn} grid rows"))
     rows.append(("  cost per undecided row, us", f"{t_kbatch / (kshare * kn) * 1e6:.2f}",
-                 "whole batch call / undecided rows (target <= 1.5)"))
+                 f"whole batch call / undecided rows (target <= 1.5); "
+                 f"{t_kbatch / (kshare * kn) / (t_knaive / kn):.0f}x a naive numpy row"))
 
     # -- the exact fallbacks compared, per undecided Kettner row -----------------------------
     columns = [p[:, k].copy() for p in (ka, kb, kc) for k in (0, 1)]

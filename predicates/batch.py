@@ -58,10 +58,12 @@ def _same_length(arrays, names):
 def _orient2d_filter(ax, ay, bx, by, cx, cy, signs):
     """Stage A on one block: write decided signs (+-1) into `signs`, 0 where the filter cannot decide.
 
-    Shewchuk's test |det| > ccwerrboundA * (|detleft| + |detright|), with two exact rewrites that
-    save passes: fl(|detleft| + |detright|) = max(|fl(detleft + detright)|, |det|) (the two sums
-    agree in reals, so they round alike), and |det| > ccwerrboundA * |det| holds for every nonzero
-    det, so the test is |det| > ccwerrboundA * |detleft + detright| and det != 0. The bound is raised
+    Shewchuk's test |det| > fl(ccwerrboundA * detsum), with two exact rewrites that save passes:
+    detsum = fl(|detleft| + |detright|) = max(|fl(detleft + detright)|, |det|) (with equal signs
+    |detleft| + |detright| is |detleft + detright|, with opposite signs it is |detleft - detright|,
+    and rounding is symmetric and monotone), and |det| > fl(ccwerrboundA * |det|) holds for every
+    nonzero det. So the test is |det| > fl(ccwerrboundA * |fl(detleft + detright)|), computed
+    here with the same roundings, bit for bit. The bound is raised
     to _TINY, which leaves undecided every row with detsum < _TINY (there |det| <= detsum < _TINY),
     as the guard in core.py requires. A NaN or infinite coordinate makes detleft or detright NaN or
     infinite, hence det or the bound NaN or infinite, and the row stays undecided. The one decided
