@@ -36,8 +36,7 @@ from fractions import Fraction
 from predicates import orient2d
 
 from .arrangement import split_edges
-from .boundary import (Boundary, _edge_grid, _half, cancel_pieces, sort_around, trace_loops,
-                       winding_left_of)
+from .boundary import Boundary, _edge_grid, cancel_pieces, trace_loops, winding_left_of
 from .errors import InputError
 from .spatial import Grid
 
@@ -95,6 +94,32 @@ def read_rings_as_given(polygon):
     return points, representative, edges
 
 
+def _in_lower_half(c, q):
+    """True when the direction c -> q has angle in [pi, 2 pi): decided by comparisons only.
+
+    (Subtracting a Fraction from a float gives a float in Python, so differences of mixed
+    coordinates are not exact; comparisons of mixed numbers are.)
+    """
+    return q[1] < c[1] or (q[1] == c[1] and q[0] < c[0])
+
+
+def sort_around(center, neighbours, points):
+    """Neighbour point ids sorted counter-clockwise by direction from `center`, from angle 0.
+
+    Like ``boundary.sort_around``, but exact for points mixing floats and Fractions.
+    """
+    c = points[center]
+
+    def compare(p, q):
+        hp = _in_lower_half(c, points[p])
+        hq = _in_lower_half(c, points[q])
+        if hp != hq:
+            return hp - hq
+        return -int(orient2d(c, points[p], points[q]))
+
+    return sorted(neighbours, key=functools.cmp_to_key(compare))
+
+
 class _Star:
     """The pieces around one vertex, counter-clockwise from angle 0, with their w steps."""
 
@@ -113,9 +138,8 @@ def _stars(net, points):
 
 def _first_towards_minus_x(v, star, points):
     """Index of the first piece counter-clockwise from the direction -x at v."""
-    px, py = points[v]
     for i, n in enumerate(star.order):
-        if _half(points[n][0] - px, points[n][1] - py):
+        if _in_lower_half(points[v], points[n]):
             return i
     return 0
 

@@ -42,14 +42,16 @@ def cross(o, a, b):
 def winding(p, edges):
     """Exact winding number of the edges at p, or None when p lies on an edge."""
     w = 0
+    px, py = p
     for a, b in edges:
+        if py < a[1] and py < b[1] or py > a[1] and py > b[1]:
+            continue
         c = cross(a, b, p)
-        if c == 0 and min(a[0], b[0]) <= p[0] <= max(a[0], b[0]) \
-                and min(a[1], b[1]) <= p[1] <= max(a[1], b[1]):
+        if c == 0 and min(a[0], b[0]) <= px <= max(a[0], b[0]):
             return None
-        if a[1] <= p[1] < b[1] and c > 0:
+        if a[1] <= py < b[1] and c > 0:
             w += 1
-        elif b[1] <= p[1] < a[1] and c < 0:
+        elif b[1] <= py < a[1] and c < 0:
             w -= 1
     return w
 
