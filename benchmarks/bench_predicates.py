@@ -89,7 +89,7 @@ def python_expansion_orient2d(ax, ay, bx, by, cx, cy):
     """Shewchuk's exact stage in pure Python floats (for the ARCHITECTURE comparison only)."""
     e = []
     for p, q, s in ((ax, by, 1), (ay, bx, -1), (bx, cy, 1), (by, cx, -1), (cx, ay, 1), (cy, ax, -1)):
-        x, y = _expansion.two_product(p, q)
+        x, y = _expansion.two_product_presplit(p, _expansion.split(p), q, _expansion.split(q))
         for b in (s * y, s * x):
             h, q_ = [], b
             for component in e:
