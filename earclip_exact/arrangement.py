@@ -76,6 +76,9 @@ class _Splitter:
         c, d = self.edges[j]
         points = self.points
         pa, pb, pc, pd = points[a], points[b], points[c], points[d]
+        if a == c or a == d or b == c or b == d:
+            self.meet_at_shared_end(i, j)
+            return
         o1 = orient2d(pa, pb, pc)
         o2 = orient2d(pa, pb, pd)
         if o1 == o2 and o1 != 0:
@@ -97,6 +100,23 @@ class _Splitter:
         for o, q, pq in ((o3, a, pa), (o4, b, pb)):
             if o == 0 and _strictly_inside(pq, pc, pd):
                 self.mark(j, q)
+
+
+    def meet_at_shared_end(self, i, j):
+        """Edges with a common endpoint cannot cross; collinear, one may hold the other's far end."""
+        a, b = self.edges[i]
+        c, d = self.edges[j]
+        if {a, b} == {c, d}:
+            return  # the same segment: nothing inside either
+        p = b if a in (c, d) else a  # the far end of i
+        q = d if c in (a, b) else c  # the far end of j
+        points = self.points
+        if orient2d(points[a], points[b], points[q]) != 0:
+            return
+        if _strictly_inside(points[q], points[a], points[b]):
+            self.mark(i, q)
+        if _strictly_inside(points[p], points[c], points[d]):
+            self.mark(j, p)
 
 
 def _edge_boxes(points, edges):

@@ -109,6 +109,12 @@ def sort_around(center, neighbours, points):
     Like ``boundary.sort_around``, but exact for points mixing floats and Fractions.
     """
     c = points[center]
+    if len(neighbours) == 2:  # the common case: one comparison
+        p, q = neighbours
+        hp, hq = _in_lower_half(c, points[p]), _in_lower_half(c, points[q])
+        if hp != hq:
+            return [p, q] if hq else [q, p]
+        return [p, q] if orient2d(c, points[p], points[q]) > 0 else [q, p]
 
     def compare(p, q):
         hp = _in_lower_half(c, points[p])
@@ -177,14 +183,20 @@ def left_windings(net, points):
     expanded = []  # each piece |m| times, as directed edges, for the ray casts
     for (u, v), m in net.items():
         expanded.extend([(u, v) if m > 0 else (v, u)] * abs(m))
-    grid = _edge_grid(expanded, points)
+    # The grid of pieces is built when a second component needs a ray cast.
+    grid = None
     visited = set()
     for v0 in sorted(stars, key=points.__getitem__):
         if v0 in visited:
             continue
         star = stars[v0]
         start = _first_towards_minus_x(v0, star, points)
-        w0 = winding_left_of(v0, expanded, points, grid)
+        if not visited:
+            w0 = 0  # the first component's smallest vertex: nothing lies left of it
+        else:
+            if grid is None:
+                grid = _edge_grid(expanded, points)
+            w0 = winding_left_of(v0, expanded, points, grid)
         _assign_sectors(v0, star, start, w0, left, points)
         visited.add(v0)
         stack = list(star.order)
