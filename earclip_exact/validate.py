@@ -47,7 +47,7 @@ from .errors import InputError, TriangulationDefectError
 from .validate_chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
                              reduce_on_lines, triangle_edges)
 from .validate_geometry import (beside, boxes, centroid_point, coverage_at, find_ill_formed, orient_rows,
-                                on_region_boundary, overlapping_pairs, points_inside_edges, ring_orientation, winding_at)
+                                on_region_boundary, overlapping_pairs, points_inside_edges, ring_orientations, winding_at)
 from .validate_input import build_problem
 
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
@@ -294,7 +294,7 @@ class Validation:
         signs = orient_rows(p, tri[:, 0], tri[:, 1], tri[:, 2])
         self.report_bad_orientations(signs)
         steiner = self.find_steiner_points()
-        orientations = [ring_orientation(p, ids) * (1 if k == 0 else -1) for k, ids in enumerate(p.rings)]
+        orientations = [sign * (1 if k == 0 else -1) for k, sign in enumerate(ring_orientations(p, p.rings))]
         self.boundary = oriented_boundary_edges(p.rings, orientations)
         tri_u, tri_v = triangle_edges(tri)
         residual, survived = cancel_by_id(tri_u, tri_v, *self.boundary)
@@ -307,7 +307,9 @@ class Validation:
             self.defects.append(OverlapDefect("overlap", (min(i, j), max(i, j))))
         winding = []
         if pieces or self.defects:
-            winding = self.diagnose(tri, signs, pieces, survived)
+            suspects = np.unique(np.concatenate([np.flatnonzero(signs <= 0),
+                                                 nondegenerate[overlaps.reshape(-1)]]))
+            winding = self.diagnose(tri, signs, pieces, survived, suspects)
         t_junctions = self.find_t_junctions(tri_u, tri_v, survived)
         missing = self.missing_boundary_corners()
         valid = not self.defects
@@ -335,11 +337,17 @@ class Validation:
             self.defects.extend(found)
         return found
 
-    def diagnose(self, tri, signs, pieces, survived):
-        """Explain an invalid result: ill-formed input, gap and excess pieces, triangles outside."""
+    def diagnose(self, tri, signs, pieces, survived, suspects):
+        """Explain an invalid result: ill-formed input, gap and excess pieces, triangles outside.
+
+        Where no suspect triangle (clockwise, degenerate, overlapping) lies, the coverage count
+        is 0 or 1; where the residual chain has no support nearby its winding number f is 0; and
+        w = coverage - f. So w can leave {0, 1} only inside the box of the residual pieces and the
+        suspects, and the search for ill-formed input is limited to it.
+        """
         p = self.problem
         edge_box = boxes(p.xy, *self.boundary)
-        ill = find_ill_formed(p, self.boundary)
+        ill = find_ill_formed(p, self.boundary, self.suspect_box(tri[suspects], pieces))
         winding = []
         if ill is not None:
             winding.append(IllFormedInput("ill_formed_input", ill[0], ill[1]))
@@ -365,6 +373,16 @@ class Validation:
                 corners = tuple(p.exact_point(v) for v in tri[t].tolist())
                 self.defects.append(TriangleDefect("outside_region", t, corners))
         return winding
+
+    def suspect_box(self, suspect_tri, pieces):
+        """The closed box of the suspect triangles and of the pieces where the chain does not vanish."""
+        p = self.problem
+        xy = p.xy[suspect_tri.reshape(-1)] if len(suspect_tri) else np.zeros((0, 2))
+        ends = [(float(x), float(y)) for piece in pieces for x, y in (piece.start, piece.end)]
+        xy = np.concatenate([xy, np.array(ends, dtype=np.float64).reshape(-1, 2)])
+        if len(xy) == 0:
+            return (0.0, -1.0, 0.0, -1.0)  # an empty box
+        return (xy[:, 0].min(), xy[:, 0].max(), xy[:, 1].min(), xy[:, 1].max())
 
     def find_t_junctions(self, tri_u, tri_v, survived):
         p = self.problem

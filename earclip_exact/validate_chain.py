@@ -40,19 +40,19 @@ def oriented_boundary_edges(rings, orientations):
 
     ``orientations[k]`` is +1 to keep ring k as given, -1 to reverse it, 0 to leave it out.
     """
-    us, vs = [], []
-    for ids, sign in zip(rings, orientations):
-        if sign == 0 or len(ids) < 2:
-            continue
-        a, b = ids, np.roll(ids, -1)
-        if sign < 0:
-            a, b = b, a
-        keep = a != b
-        us.append(a[keep])
-        vs.append(b[keep])
-    if not us:
+    kept = [(ids, sign) for ids, sign in zip(rings, orientations) if sign != 0 and len(ids) >= 2]
+    if not kept:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    return np.concatenate(us), np.concatenate(vs)
+    lengths = np.array([len(ids) for ids, _ in kept], dtype=np.int64)
+    a = np.concatenate([ids for ids, _ in kept])
+    nxt = np.arange(1, len(a) + 1)
+    starts = np.cumsum(lengths) - lengths
+    nxt[starts + lengths - 1] = starts
+    b = a[nxt]
+    reverse = np.repeat(np.array([sign < 0 for _, sign in kept]), lengths)
+    a, b = np.where(reverse, b, a), np.where(reverse, a, b)
+    keep = a != b
+    return a[keep], b[keep]
 
 
 def triangle_edges(triangles):

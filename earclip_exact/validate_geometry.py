@@ -32,21 +32,59 @@ def orient_rows(problem, i, j, k):
                     dtype=np.int8)
 
 
-def ring_orientation(problem, ids):
-    """Sign of the exact signed area of a ring (+1 counter-clockwise, -1 clockwise, 0 zero area)."""
+def ring_orientations(problem, rings):
+    """Sign of the exact signed area of each ring (+1 counter-clockwise, -1 clockwise, 0 zero area).
+
+    With float coordinates in [2**-400, 2**400] (or zero), each cross product x_i * y_j is split
+    exactly into two floats (Dekker), and math.fsum, which rounds the exact sum of its floats
+    correctly, gives each ring's doubled area with the right sign. Otherwise Fractions decide.
+    """
+    signs = [0] * len(rings)
+    fast = []
+    for k, ids in enumerate(rings):
+        if len(ids) < 3:
+            continue
+        if problem.float_exact:
+            fast.append(k)
+        else:
+            signs[k] = exact_ring_orientation(problem, ids)
+    if not fast:
+        return signs
+    ids = np.concatenate([rings[k] for k in fast])
+    nxt = ids[next_in_ring([len(rings[k]) for k in fast])]
+    x, y = problem.xy[ids, 0], problem.xy[ids, 1]
+    x2, y2 = problem.xy[nxt, 0], problem.xy[nxt, 1]
+    mags = np.abs(np.concatenate([x, y]))
+    mags = mags[mags != 0]
+    if mags.size and (mags.min() < _SAFE_LOW or mags.max() > _SAFE_HIGH):
+        for k in fast:
+            signs[k] = exact_ring_orientation(problem, rings[k])
+        return signs
+    p1, e1 = two_product(x, y2)
+    p2, e2 = two_product(x2, y)
+    terms = np.stack([p1, e1, -p2, -e2], axis=1).tolist()
+    start = 0
+    for k in fast:
+        n = len(rings[k])
+        total = math.fsum(t for row in terms[start:start + n] for t in row)
+        signs[k] = (total > 0) - (total < 0)
+        start += n
+    return signs
+
+
+def next_in_ring(lengths):
+    """For rings laid end to end with these lengths: the position of each vertex's successor."""
+    lengths = np.asarray(lengths, dtype=np.int64)
+    nxt = np.arange(1, int(lengths.sum()) + 1)
+    starts = np.cumsum(lengths) - lengths
+    nxt[starts + lengths - 1] = starts
+    return nxt
+
+
+def exact_ring_orientation(problem, ids):
+    """Sign of a ring's signed area in Fractions."""
     if len(ids) < 3:
         return 0
-    if problem.float_exact:
-        xy = problem.xy[ids]
-        mags = np.abs(xy[xy != 0])
-        if mags.size == 0:
-            return 0
-        if mags.min() >= _SAFE_LOW and mags.max() <= _SAFE_HIGH:
-            x, y = xy[:, 0], xy[:, 1]
-            p1, e1 = two_product(x, np.roll(y, -1))
-            p2, e2 = two_product(np.roll(x, -1), y)
-            total = math.fsum(np.concatenate([p1, e1, -p2, -e2]).tolist())
-            return (total > 0) - (total < 0)
     pts = [problem.exact_point(i) for i in ids.tolist()]
     total = sum(p[0] * q[1] - p[1] * q[0] for p, q in zip(pts, pts[1:] + pts[:1]))
     return (total > 0) - (total < 0)
@@ -226,20 +264,29 @@ def centroid_point(problem, corners):
     return m, (Fraction(1), Fraction(0)), (Fraction(0), Fraction(1))
 
 
-def find_ill_formed(problem, edges):
+def find_ill_formed(problem, edges, near=None):
     """Look for a point where the winding number of the oriented boundary is outside {0, 1}.
 
-    Returns None when w is 0 or 1 everywhere, else (witness, winding): an exact point on no edge.
+    Returns None when there is none, else (witness, winding): an exact point on no edge.
     The edges are split at every crossing and at every vertex lying inside another edge; equal
     pieces are merged, pieces of multiplicity 0 dropped. w is asked once on the left of each chain
     of pieces through vertices of degree 2 (both sides of such a chain bound the same two faces),
     and w on the right is w on the left minus the multiplicity.
+
+    `near`, a closed box (xmin, xmax, ymin, ymax), limits the search to faces inside it: only
+    edges meeting the box are split and asked about (the winding numbers still count every edge).
+    The caller passes it when it knows that w is 0 or 1 outside the box.
     """
     u, v = edges
     if len(u) == 0:
         return None
     box = boxes(problem.xy, u, v)
-    pieces = split_into_pieces(problem, u, v, box)
+    keep = np.arange(len(u))
+    if near is not None:
+        xmin, xmax, ymin, ymax = box
+        keep = np.flatnonzero((xmin <= near[1]) & (near[0] <= xmax) & (ymin <= near[3]) & (near[2] <= ymax))
+    local_box = tuple(b[keep] for b in box)
+    pieces = split_into_pieces(problem, u[keep], v[keep], local_box)
     for p, q, mult in walk_chains(pieces):
         left = winding_at(problem, edges, box, beside(p, q, 1))
         for side, w in ((1, left), (-1, left - mult)):
