@@ -187,3 +187,22 @@ def test_check_rounded_finds_a_triangle_flattened_by_rounding():
     t = Triangulation(vertices, np.array([[0, 1, 3], [0, 3, 2]]), points, 3)
     report = check_rounded(t)
     assert report.moved == [3] and 0 in report.bad_triangles and not report.valid
+
+
+# A crossing 1e-17 away from an input vertex (issue142 turned by 180 degrees): the direction from
+# the crossing to the vertex is lost when a float is subtracted from a Fraction (Python returns a
+# float), which once sorted the edges around the crossing wrongly.
+CROSSING_NEXT_TO_A_VERTEX = [
+    [(-5.62675358811389, -31.94879819160804), (16.369709114391867, -28.341954255099814),
+     (10.786562672455382, 1.2779295357476745), (-10.819423740334923, -2.069348113719755)],
+    [(-3.220439475288522, -4.197526331591453), (-5.024815373142793, -1.1716264034331543),
+     (-10.819423740334923, -2.069348113719755), (-5.62675358811389, -31.94879819160804),
+     (16.369709114391867, -28.341954255099814), (10.786562672455382, 1.2779295357476745),
+     (6.833718161055838, 0.6655405509524673), (8.602352370111433, -2.142874784407777),
+     (5.34630560403934, -6.768689248602321), (1.4053749889060216, -7.453573097663546)]]
+
+
+@pytest.mark.parametrize("rule", RULES)
+def test_crossing_next_to_a_vertex(rule):
+    t = triangulate(CROSSING_NEXT_TO_A_VERTEX, fill_rule=rule)
+    assert tiling_defect(CROSSING_NEXT_TO_A_VERTEX, exact_coords(t), rule) is None
