@@ -1,0 +1,318 @@
+"""refine: valid, conforming, locally Delaunay (Fraction oracle), equal to Triangle's CDT, canonical.
+
+Every expected answer comes from an oracle that shares no code with ``earclip_exact.refine``:
+exact Fraction determinants written here, ``tests/oracle.py``, the validator, and Shewchuk's
+Triangle.
+"""
+import itertools
+import json
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from earclip_exact.api import triangulate
+from earclip_exact.errors import InvalidPolygonError
+from earclip_exact.refine import refine
+from earclip_exact.result import Triangulation
+from earclip_exact.validate import validate
+from oracle import TRANSFORMS, region_area2, transform_rings
+
+DATA = Path(__file__).parent / "data" / "earcut"
+NAMES = sorted(p.stem for p in DATA.glob("*.json") if p.stem != "expected")
+INVERSE = {"identity": "identity", "rot90": "rot270", "rot180": "rot180", "rot270": "rot90",
+           "mirror": "mirror", "mirror_rot90": "mirror_rot90", "mirror_rot180": "mirror_rot180",
+           "mirror_rot270": "mirror_rot270"}
+# fixtures with cocircular ties (found by the oracle below) and a few without, small enough to
+# triangulate 8 + 3 times each
+CANONICAL_NAMES = ["boxy", "building", "issue45", "issue149", "self-tangent-3", "touching-holes5",
+                   "eberly-3", "filtered-bridge-jhl", "dude", "hole-touching-outer", "water3b"]
+TRIANGLE_MAX = 1500  # Triangle comparison on fixtures up to this many triangles
+
+
+@pytest.fixture(scope="module")
+def refined():
+    """name -> (rings, unrefined, refined), computed once per module."""
+    cache = {}
+
+    def get(name):
+        if name not in cache:
+            rings = json.loads((DATA / f"{name}.json").read_text())
+            try:
+                before = triangulate(rings)
+            except InvalidPolygonError:
+                pytest.skip(f"{name} is rejected by triangulate")
+            cache[name] = (rings, before, refine(before))
+        return cache[name]
+    return get
+
+
+# ---- independent exact oracles ----------------------------------------------------------------
+
+def exact(p):
+    return Fraction(p[0]), Fraction(p[1])
+
+
+def orient_exact(a, b, c):
+    (ax, ay), (bx, by), (cx, cy) = exact(a), exact(b), exact(c)
+    return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+
+
+def incircle_exact(a, b, c, d):
+    """The 3x3 incircle determinant in Fractions: > 0 when d is inside circle abc (abc CCW)."""
+    dx, dy = exact(d)
+    m = []
+    for p in (a, b, c):
+        x, y = exact(p)
+        x, y = x - dx, y - dy
+        m.append((x, y, x * x + y * y))
+    (a1, a2, a3), (b1, b2, b3), (c1, c2, c3) = m
+    return a1 * (b2 * c3 - b3 * c2) - a2 * (b1 * c3 - b3 * c1) + a3 * (b1 * c2 - b2 * c1)
+
+
+def half_edges(t):
+    """{(u, v): w} for the directed edges of the CCW triangles (u, v, w)."""
+    out = {}
+    for u, v, w in t.triangles.tolist():
+        out[(u, v)] = w
+        out[(v, w)] = u
+        out[(w, u)] = v
+    return out
+
+
+def interior_quads(t):
+    """(a, b, c, d) as coordinates for every interior edge ab with triangles abc and bad."""
+    half = half_edges(t)
+    pts = t.points
+    return [(pts[a], pts[b], pts[c], pts[half[(b, a)]])
+            for (a, b), c in half.items() if a < b and (b, a) in half]
+
+
+def boundary_edges(t):
+    """The one-sided edges, as frozensets of exact coordinates."""
+    half = half_edges(t)
+    return {frozenset((exact(t.points[a]), exact(t.points[b]))) for a, b in half if (b, a) not in half}
+
+
+def triangle_set(t, transform="identity"):
+    """The triangles as a set of frozensets of exact coordinates, mapped by a transform of oracle."""
+    f = TRANSFORMS[transform]
+    return {frozenset(f(*exact(t.points[i])) for i in row) for row in t.triangles.tolist()}
+
+
+def count_ties(t):
+    return sum(incircle_exact(*quad) == 0 for quad in interior_quads(t))
+
+
+def is_symmetric(t):
+    """True when a non-identity transform maps the used vertices onto themselves (oracle side)."""
+    used = {exact(t.points[i]) for i in np.unique(t.triangles)}
+    return any({TRANSFORMS[name](*p) for p in used} == used for name in TRANSFORMS if name != "identity")
+
+
+# ---- every fixture: valid, conforming, locally Delaunay ---------------------------------------
+
+@pytest.mark.parametrize("name", NAMES)
+def test_refined_fixture_is_valid_conforming_and_locally_delaunay(refined, name):
+    rings, before, after = refined(name)
+    assert after is not before
+    assert len(after.triangles) == len(before.triangles)
+    assert np.array_equal(after.vertices, before.vertices)
+    assert all(orient_exact(*(after.points[i] for i in row)) > 0 for row in after.triangles.tolist())
+    assert validate(rings, after.triangles).valid
+    assert boundary_edges(after) == boundary_edges(before)
+    assert all(incircle_exact(*quad) <= 0 for quad in interior_quads(after))
+
+
+def test_refine_leaves_its_input_alone():
+    rings = [[(0, 0), (4, 0), (3, 1), (0, 1)]]
+    before = triangulate(rings)
+    triangles = before.triangles.copy()
+    refine(before)
+    assert np.array_equal(before.triangles, triangles)
+
+
+def test_refine_on_fraction_coordinates():
+    third = Fraction(1, 3)
+    rings = [[(0, 0), (4, 0), (4 - third, 1), (third, 1)]]
+    after = refine(triangulate(rings))
+    assert all(incircle_exact(*quad) <= 0 for quad in interior_quads(after))
+    assert sum(orient_exact(*(after.points[i] for i in row)) for row in after.triangles.tolist()) \
+        == region_area2(rings)
+
+
+# ---- the same triangles as Shewchuk's Triangle where there are no ties ------------------------
+
+def triangle_cdt(rings):
+    """Triangle's constrained Delaunay triangulation ('p') of the rings' points and edges."""
+    import triangle
+    index, segments = {}, set()
+    for ring in rings:
+        ids = [index.setdefault(exact(p), len(index)) for p in ring]
+        for a, b in zip(ids, ids[1:] + ids[:1]):
+            if a != b:
+                segments.add((min(a, b), max(a, b)))
+    out = triangle.triangulate({"vertices": np.array([[float(x), float(y)] for x, y in index], float),
+                                "segments": np.array(sorted(segments))}, "pQ")
+    return len(index), out
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_refined_fixture_matches_triangle_without_ties(refined, name):
+    rings, _, after = refined(name)
+    if not 0 < len(after.triangles) <= TRIANGLE_MAX:
+        pytest.skip("empty or large")
+    if count_ties(after):
+        pytest.skip("cocircular ties: the CDT is not unique")
+    n_points, out = triangle_cdt(rings)
+    if len(out["vertices"]) != n_points:
+        pytest.skip("Triangle added vertices")
+    theirs = {frozenset(exact(out["vertices"][i]) for i in row) for row in out["triangles"].tolist()}
+    ours = triangle_set(after)
+    # Triangle's triangles tile the convex hull without overlap; ours are among them and have the
+    # region's exact area, so they are exactly Triangle's triangles inside the region.
+    assert ours <= theirs
+    area2 = sum(orient_exact(*(after.points[i] for i in row)) for row in after.triangles.tolist())
+    assert area2 == region_area2(rings)
+
+
+# ---- canonical output ---------------------------------------------------------------------------
+
+def ring_variants(rings):
+    """The rings with other start vertices, the other direction, and the holes in reverse order."""
+    def open_ring(r):
+        return r[:-1] if len(r) > 1 and r[0] == r[-1] else r
+    rings = [open_ring([tuple(p) for p in r]) for r in rings]
+    yield "start", [r[len(r) // 3:] + r[:len(r) // 3] for r in rings]
+    yield "direction", [r[::-1] for r in rings]
+    yield "hole_order", rings[:1] + rings[1:][::-1]
+
+
+@pytest.mark.parametrize("name", CANONICAL_NAMES)
+def test_refined_fixture_ignores_ring_start_direction_and_hole_order(refined, name):
+    rings, _, after = refined(name)
+    for what, variant in ring_variants(rings):
+        assert triangle_set(triangulate(variant, refine=True)) == triangle_set(after), what
+
+
+@pytest.mark.parametrize("name", CANONICAL_NAMES)
+@pytest.mark.parametrize("transform", sorted(TRANSFORMS))
+def test_refined_fixture_commutes_with_exact_transforms(refined, name, transform):
+    rings, _, after = refined(name)
+    assert not is_symmetric(after)
+    moved = triangulate(transform_rings(rings, transform), refine=True)
+    assert triangle_set(moved, INVERSE[transform]) == triangle_set(after)
+
+
+def test_some_canonical_fixtures_have_ties(refined):
+    # the canonical tests above must exercise the tie rule, not only unique CDTs
+    assert sum(count_ties(refined(name)[2]) > 0 for name in CANONICAL_NAMES) >= 6
+
+
+# ---- cocircular inputs: lattice points on a circle, grid boundaries ---------------------------
+
+def circle_lattice_ring(r, centre=(0, 0)):
+    """All integer points on x**2 + y**2 = r**2, in angular order: every four are cocircular."""
+    pts = [(x, y) for x in range(-r, r + 1) for y in range(-r, r + 1) if x * x + y * y == r * r]
+    upper = sorted((p for p in pts if p[1] > 0), key=lambda p: -p[0])
+    lower = sorted((p for p in pts if p[1] < 0), key=lambda p: p[0])
+    ring = [(r, 0)] + upper + [(-r, 0)] + lower
+    assert len(ring) == len(pts)
+    return [(x + centre[0], y + centre[1]) for x, y in ring]
+
+
+def grid_boundary_ring(w, h, centre=(0, 0)):
+    """The integer points on the boundary of the w x h rectangle, counter-clockwise."""
+    ring = ([(x, 0) for x in range(w)] + [(w, y) for y in range(h)]
+            + [(x, h) for x in range(w, 0, -1)] + [(0, y) for y in range(h, 0, -1)])
+    return [(x + centre[0], y + centre[1]) for x, y in ring]
+
+
+COCIRCULAR = {
+    "circle5": [circle_lattice_ring(5)],
+    "circle65": [circle_lattice_ring(65)],
+    "circle65_shifted": [circle_lattice_ring(65, (3, 1))],
+    "circle25_hole_grid": [grid_boundary_ring(60, 60, (-30, -30)), circle_lattice_ring(25)],
+    "grid_4x4": [grid_boundary_ring(4, 4)],
+    "grid_6x2_centred": [grid_boundary_ring(6, 2, (-3, -1))],
+    "grid_with_square_holes": [grid_boundary_ring(9, 9)]
+    + [[(x, y), (x, y + 1), (x + 1, y + 1), (x + 1, y)] for x in (2, 6) for y in (2, 6)],
+}
+
+
+def symmetries(t):
+    """The transforms (names) that map the used vertex set onto itself."""
+    used = {exact(t.points[i]) for i in np.unique(t.triangles)}
+    return [name for name, f in TRANSFORMS.items() if {f(*p) for p in used} == used]
+
+
+@pytest.mark.parametrize("name", sorted(COCIRCULAR))
+def test_cocircular_input_is_valid_delaunay_and_canonical(name):
+    rings = COCIRCULAR[name]
+    after = triangulate(rings, refine=True)
+    assert validate(rings, after.triangles).valid
+    assert count_ties(after) > 0
+    assert all(incircle_exact(*quad) <= 0 for quad in interior_quads(after))
+    expected = triangle_set(after)
+    # images of the result under the input's own symmetries: what the guarantee allows otherwise
+    allowed = [{frozenset(TRANSFORMS[s](*p) for p in tri) for tri in expected} for s in symmetries(after)]
+    for what, variant in ring_variants(rings):
+        assert triangle_set(triangulate(variant, refine=True)) == expected, what
+    for transform in TRANSFORMS:
+        moved = triangle_set(triangulate(transform_rings(rings, transform), refine=True),
+                             INVERSE[transform])
+        if symmetries(after) == ["identity"]:
+            assert moved == expected, transform
+        else:
+            assert moved in allowed, transform
+
+
+def test_centred_square_shows_why_symmetric_inputs_cannot_be_equivariant():
+    square = [[(-1, -1), (1, -1), (1, 1), (-1, 1)]]
+    after = triangle_set(triangulate(square, refine=True))
+    turned = triangle_set(triangulate(transform_rings(square, "rot90"), refine=True), "rot270")
+    assert after != turned  # the two diagonals; no rule can return the same one for both
+    assert {frozenset(TRANSFORMS["rot90"](*p) for p in tri) for tri in after} == turned
+
+
+def test_uncentred_square_is_equivariant():
+    square = [[(0, 0), (1, 0), (1, 1), (0, 1)]]
+    after = triangle_set(triangulate(square, refine=True))
+    for transform in TRANSFORMS:
+        assert triangle_set(triangulate(transform_rings(square, transform), refine=True),
+                            INVERSE[transform]) == after
+
+
+# ---- the tie rule against an explicit perturbation ---------------------------------------------
+
+def perturbed_incircle(quad, frame):
+    """incircle with lift x**2 + y**2 + eps**rank, rank = lexicographic order in the frame, eps small."""
+    f = TRANSFORMS[frame]
+    ranks = {p: k for k, p in enumerate(sorted(quad, key=lambda p: f(*p)))}
+    eps = Fraction(1, 10 ** 12)
+    pd = quad[3]
+    m = []
+    for p in quad[:3]:
+        # the third column may be lift(p) - lift(d) instead of |p - d|**2: they differ by
+        # multiples of the first two columns
+        lift = p[0] ** 2 + p[1] ** 2 + eps ** (ranks[p] + 1) - pd[0] ** 2 - pd[1] ** 2 - eps ** (ranks[pd] + 1)
+        m.append((p[0] - pd[0], p[1] - pd[1], lift))
+    (a1, a2, a3), (b1, b2, b3), (c1, c2, c3) = m
+    det = a1 * (b2 * c3 - b3 * c2) - a2 * (b1 * c3 - b3 * c1) + a3 * (b1 * c2 - b2 * c1)
+    return (det > 0) - (det < 0)
+
+
+def test_tie_rule_matches_explicit_perturbation():
+    from earclip_exact.refine import FRAMES, TieBreaker
+    names = {(False, 1, 1): "identity", (True, 1, 1): "mirror_rot270"}
+    circle = circle_lattice_ring(5, (1, 2))
+    for frame, name in names.items():
+        ties = TieBreaker(circle, {}, len(circle))
+        ties._frame = frame
+        assert frame in FRAMES
+        for quad in itertools.permutations(circle[:3] + circle[7:9], 4):
+            if orient_exact(*quad[:3]) == 0:
+                continue
+            assert incircle_exact(*quad) == 0
+            assert int(ties.break_tie(*quad)) == perturbed_incircle(quad, name), (quad, frame)
