@@ -59,8 +59,16 @@ def run_shapely(rings):
     import shapely
     polygon = shapely.Polygon(rings[0], rings[1:])
     result = shapely.constrained_delaunay_triangles(polygon)
-    triples = [list(t.exterior.coords)[:3] for t in getattr(result, "geoms", [])]
+    # shapely's triangles are clockwise: turn each counter-clockwise, deciding exactly
+    triples = [counter_clockwise(list(t.exterior.coords)[:3]) for t in getattr(result, "geoms", [])]
     return {"triangles": triples, "vertices": None, "coordinates": True}
+
+
+def counter_clockwise(corners):
+    """Return three corners in counter-clockwise order (as given when their area is zero)."""
+    from fractions import Fraction
+    a, b, c = [(Fraction(x), Fraction(y)) for x, y in corners]
+    return corners[::-1] if cross(a, b, c) < 0 else corners
 
 
 def hole_point(ring):

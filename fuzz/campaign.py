@@ -25,8 +25,8 @@ ROUND_EXAMPLES = 200
 class Finding(Exception):
     """Raised inside a hypothesis round for a failing case, so that hypothesis shrinks it."""
 
-    def __init__(self, family, rings, kinds):
-        self.family, self.rings, self.kinds = family, rings, kinds
+    def __init__(self, family, rings, kinds, message=None):
+        self.family, self.rings, self.kinds, self.message = family, rings, kinds, message
         super().__init__(f"{primary_kind(kinds)} on a {family} polygon")
 
 
@@ -63,7 +63,7 @@ def rings_to_json(rings):
     return [[list(p) for p in ring] for ring in rings]
 
 
-def save_case(out_dir, target, family, rings, kinds, seed):
+def save_case(out_dir, target, family, rings, kinds, seed, message=None):
     """Write one failing case (rings and description) to ``out_dir``; return the rings file path."""
     os.makedirs(out_dir, exist_ok=True)
     name = case_name(family, rings, kinds)
@@ -73,7 +73,9 @@ def save_case(out_dir, target, family, rings, kinds, seed):
         handle.write("\n")
     meta = {"target": target, "kinds": list(kinds), "primary": primary_kind(kinds), "family": family,
             "seed": seed, "rings": len(rings), "vertices": sum(len(r) for r in rings),
-            "reproduce": f"python -m fuzz replay {path} --target {target}"}
+            "reproduce": f"python -m fuzz replay {os.path.relpath(path)} --target {target}"}
+    if message:
+        meta["message"] = message[:500]
     with open(os.path.join(out_dir, name + ".meta.json"), "w", encoding="utf-8") as handle:
         json.dump(meta, handle, indent=1)
         handle.write("\n")
@@ -135,11 +137,12 @@ def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None,
                 shrinking = state["kind"] is not None
                 if shrinking and time.monotonic() - state["since"] > shrink_seconds:
                     if key in state["failing"]:  # keep the smallest failure reproducible
-                        raise Finding(family, rings, state["failing"][key])
+                        raise Finding(family, rings, *state["failing"][key])
                     return
                 if not shrinking and time.monotonic() >= deadline:
                     return
-                kinds = judge(rings, target.run(rings), family)
+                outcome = target.run(rings)
+                kinds = judge(rings, outcome, family)
                 if not shrinking:
                     tally.add(kinds)
                 show()
@@ -152,8 +155,8 @@ def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None,
                     return
                 if not shrinking:
                     state["kind"], state["since"] = kind, time.monotonic()
-                state["failing"][key] = kinds
-                raise Finding(family, rings, kinds)
+                state["failing"][key] = (kinds, outcome.error)
+                raise Finding(family, rings, kinds, outcome.error)
 
             try:
                 one_round()
@@ -161,9 +164,9 @@ def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None,
                 tally.flaky += 1
             except Finding as found:
                 kind = primary_kind(found.kinds)
-                rings, kinds = reduce_case(target, found.family, found.rings, found.kinds,
-                                           time.monotonic() + shrink_seconds)
-                path = save_case(out_dir, target_name, found.family, rings, kinds, seed)
+                rings, kinds, message = reduce_case(target, found.family, found.rings, found.kinds,
+                                                    found.message, time.monotonic() + shrink_seconds)
+                path = save_case(out_dir, target_name, found.family, rings, kinds, seed, message)
                 tally.saved.append(path)
                 tally.saved_by_kind[kind] = tally.saved_by_kind.get(kind, 0) + 1
             round_number += 1
@@ -193,7 +196,7 @@ def smaller_cases(rings):
                 yield rings[:k] + [ring[:v] + ring[v + 1:]] + rings[k + 1:]
 
 
-def reduce_case(target, family, rings, kinds, deadline):
+def reduce_case(target, family, rings, kinds, message, deadline):
     """Greedily delete holes and vertices while the case stays well formed and keeps its kind.
 
     Hypothesis shrinks the draws of the strategies; this shrinks the polygon itself, which finds
@@ -201,7 +204,7 @@ def reduce_case(target, family, rings, kinds, deadline):
     """
     kind = primary_kind(kinds)
     if family in ILL_FORMED_FAMILIES or kind == "timeout":
-        return rings, kinds
+        return rings, kinds, message
     rings = [[tuple(p) for p in ring] for ring in rings]
     progress = True
     while progress and time.monotonic() < deadline:
@@ -211,11 +214,12 @@ def reduce_case(target, family, rings, kinds, deadline):
                 break
             if not is_well_formed(candidate):
                 continue
-            got = judge(candidate, target.run(candidate), family)
+            outcome = target.run(candidate)
+            got = judge(candidate, outcome, family)
             if got and primary_kind(got) == kind:
-                rings, kinds, progress = candidate, got, True
+                rings, kinds, message, progress = candidate, got, outcome.error, True
                 break
-    return rings, kinds
+    return rings, kinds, message
 
 
 def corpus_files(path):

@@ -78,6 +78,8 @@ def judge_triangles(rings, outcome):
                           None if outcome.coordinates else outcome.vertices)
     except InputError:
         return ["bad_output"]
+    except Exception as exc:  # the oracle itself failed: record it, keep fuzzing
+        return [f"validator_error:{type(exc).__name__}"]
     kinds = set()
     for defect in report.defects:
         kinds.add("generator_ill_formed" if defect.kind == "ill_formed_input" else defect.kind)

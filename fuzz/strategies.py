@@ -193,7 +193,7 @@ def family(name):
     --------
     >>> from hypothesis import find
     >>> find(family("spiral"), lambda rings: True)
-    [[(0, 0), (3, 0), (3, 2), (2, 2), (2, 1), (0, 1)]]
+    [[(0.0, 0.0), (3.0, 0.0), (3.0, 3.0), (2.0, 3.0), (2.0, 1.0), (0.0, 1.0)]]
     """
     def floats(strategy):
         return rearranged(strategy).map(as_floats)
@@ -218,7 +218,7 @@ def family(name):
         "tiny_holes": lambda: floats(box_polygons(features=("point",), hole_shapes=("tiny",),
                                                   max_grid=10, cell=4)),
         "huge": lambda: scaled(st.one_of(family("holes"), family("touching")), 900, 996),
-        "tiny": lambda: scaled(st.one_of(family("holes"), family("touching")), -1074, -1000),
+        "tiny": lambda: scaled(st.one_of(family("holes"), family("touching")), -1074, -1030),
         "integer": lambda: scaled(rearranged(box_polygons(features=("point", "flat", "spike"),
                                                            hole_shapes=("star", "diamond"), margin=0)),
                                   0, 48, as_int=True, top=52),

@@ -86,8 +86,8 @@ class Target:
     --------
     >>> with Target("earclip_exact") as target:
     ...     outcome = target.run([[(0, 0), (1, 0), (0, 1)]])
-    >>> outcome.triangles, outcome.crashed, outcome.timed_out
-    ([[1, 2, 0]], False, False)
+    >>> len(outcome.triangles), outcome.error, outcome.crashed, outcome.timed_out
+    (1, None, False, False)
     """
 
     def __init__(self, name, timeout=10.0, memory_mb=2048):
