@@ -40,6 +40,9 @@ class PolygonInput:
         return range(self.ring_starts[ring], self.ring_starts[ring + 1])
 
 
+_FLOAT_INT = 2 ** 53  # integers up to this magnitude are exact floats, and floats are fastest
+
+
 def _check_number(value, where):
     """Return value as an exact Python number (float, int or Fraction), or raise InputError."""
     kind = type(value)
@@ -48,14 +51,14 @@ def _check_number(value, where):
             return value
         raise InputError(f"coordinate {value!r} is not finite", where)
     if kind is int:
-        return value
+        return float(value) if -_FLOAT_INT <= value <= _FLOAT_INT else value
     if kind is bool or not isinstance(value, numbers.Real):
         if isinstance(value, np.generic) and np.issubdtype(type(value), np.number) \
                 and not np.issubdtype(type(value), np.complexfloating):
             return _check_number(value.item() if value.dtype.itemsize <= 8 else Fraction(*value.as_integer_ratio()), where)
         raise InputError(f"coordinate {value!r} is not a real number", where)
     if isinstance(value, numbers.Integral):
-        return int(value)
+        return _check_number(int(value), where)
     if isinstance(value, float):
         return _check_number(float(value), where)
     if isinstance(value, Fraction):
@@ -81,7 +84,8 @@ def _ring_from_array(array, where, dims):
             raise InputError(f"vertex {row} has a coordinate that is not finite: {array[row].tolist()}", where)
         return values[:, 0].tolist(), values[:, 1].tolist()
     if array.dtype.kind in "iu":
-        return [int(v) for v in array[:, 0].tolist()], [int(v) for v in array[:, 1].tolist()]
+        return ([_check_number(v, where) for v in array[:, 0].tolist()],
+                [_check_number(v, where) for v in array[:, 1].tolist()])
     if array.dtype.kind == "b" or array.dtype.kind not in "Of":
         raise InputError(f"ring coordinates have dtype {array.dtype}; expected real numbers", where)
     xs, ys = [], []
