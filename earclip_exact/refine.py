@@ -49,10 +49,14 @@ of the counter-clockwise triangle (u, v, w). The twin key ``v * n + u`` gives th
 other side; a flip rewrites six entries and deletes two. A stack of undirected edges holds the
 edges to check.
 """
+from fractions import Fraction
+import numbers
+
 import numpy as np
 
 from predicates import Sign, incircle, orient2d
 
+from .errors import InputError
 from .result import Triangulation
 
 POSITIVE = Sign.POSITIVE
@@ -93,6 +97,165 @@ def refine(triangulation):
     flip_to_delaunay(apex, list_interior_edges(apex, n), points, n, ties)
     return Triangulation(triangulation.vertices.copy(), triangles_from_apex(apex, n),
                          list(points), triangulation.n_input)
+
+
+def insert_points(triangulation, points):
+    """Insert points strictly inside the region as new vertices, then flip to the canonical CDT.
+
+    Each point is located exactly in the current triangles: strictly inside one, it splits it into
+    three; on an interior edge, it splits the two triangles there into four. Then Lawson flips on
+    every interior edge restore the constrained Delaunay property, ties broken as for ``refine``
+    (the canonical frame is chosen over all vertices, new ones included), so the result depends
+    only on the region and the set of points, not on their order.
+
+    Parameters
+    ----------
+    triangulation : Triangulation
+        A valid triangulation, e.g. from ``triangulate``.
+    points : sequence of (x, y)
+        Finite reals (float, int, numpy scalars, Fraction), each strictly inside the region.
+
+    Returns
+    -------
+    Triangulation
+        A new object: the new vertices are appended after the existing ones, in the given order
+        (``vertices`` rows rounded to float64, ``points`` exact); each point adds two triangles.
+
+    Raises
+    ------
+    InputError
+        A point that is not a pair of finite reals, lies outside the region or on its boundary,
+        or equals a vertex of the triangles (or an earlier point); the message names it.
+
+    Examples
+    --------
+    >>> from earclip_exact.api import triangulate
+    >>> t = insert_points(triangulate([[(0, 0), (2, 0), (2, 2), (0, 2)]]), [(1, 1)])
+    >>> t.points[-1], len(t.triangles)
+    ((1, 1), 4)
+    >>> insert_points(t, [(3, 1)])
+    Traceback (most recent call last):
+    ...
+    earclip_exact.errors.InputError: point 0: (3, 1) lies outside the region
+    """
+    new = [read_point(p, k) for k, p in enumerate(points)]
+    exact_points = list(triangulation.points) + new
+    n = len(exact_points)
+    mesh = SplitMesh(triangulation.triangles, triangulation.vertices, exact_points,
+                     capacity=len(triangulation.triangles) + 2 * len(new))
+    for k in range(len(new)):
+        mesh.insert(len(triangulation.points) + k, k)
+    apex = build_apex_map(mesh.triangles(), n)
+    flip_to_delaunay(apex, list_interior_edges(apex, n), exact_points, n, TieBreaker(exact_points, apex, n))
+    rows = np.array([(float(x), float(y)) for x, y in new], dtype=np.float64).reshape(-1, 2)
+    return Triangulation(np.vstack([triangulation.vertices, rows]), triangles_from_apex(apex, n),
+                         exact_points, triangulation.n_input)
+
+
+def read_point(p, k):
+    """The point as a pair of exact Python numbers, or InputError naming it."""
+    try:
+        x, y = p
+    except (TypeError, ValueError):
+        raise InputError(f"{p!r} is not a pair (x, y)", where=f"point {k}") from None
+    return read_coordinate(x, p, k), read_coordinate(y, p, k)
+
+
+def read_coordinate(v, p, k):
+    """A coordinate as float, int or Fraction; NaN, infinity and non-reals raise InputError."""
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+        raise InputError(f"{p!r} has a coordinate that is not a real number", where=f"point {k}")
+    if isinstance(v, numbers.Integral):
+        return int(v)
+    if isinstance(v, Fraction):
+        return v
+    v = float(v)
+    if v - v != 0.0:
+        raise InputError(f"{p!r} has a coordinate that is NaN or infinite", where=f"point {k}")
+    return v
+
+
+class SplitMesh:
+    """Triangles under insertion: flat triangle rows, directed edge -> triangle, float boxes.
+
+    The boxes of the float64 corners only pick candidates: rounding to nearest is monotone, so a
+    point inside an exact triangle has its rounded coordinates inside the rounded box. Every
+    decision is an exact ``orient2d``.
+    """
+
+    def __init__(self, triangles, vertices, points, capacity):
+        self._rows = [tuple(row) for row in np.asarray(triangles, dtype=np.int64).tolist()]
+        self._points = points
+        self._owner = {}
+        for t, row in enumerate(self._rows):
+            self._own(t, row)
+        self._xy = np.vstack([np.asarray(vertices, dtype=np.float64).reshape(-1, 2),
+                              np.array([(float(x), float(y)) for x, y in points[len(vertices):]],
+                                       dtype=np.float64).reshape(-1, 2)])
+        self._box = np.empty((max(capacity, 1), 4), dtype=np.float64)
+        for t, row in enumerate(self._rows):
+            self._set_box(t, row)
+
+    def triangles(self):
+        return self._rows
+
+    def insert(self, i, k):
+        """Split the triangle(s) that vertex i (the k-th new point) lies in; InputError if it can't."""
+        p = self._points[i]
+        t, edge = self.locate(p, k)
+        if edge is None:
+            u, v, w = self._rows[t]
+            self._replace(t, [(u, v, i), (v, w, i), (w, u, i)])
+            return
+        u, v, w = edge
+        s = self._owner.get((v, u))
+        if s is None:
+            raise InputError(f"{p!r} lies on the boundary of the region", where=f"point {k}")
+        z = [c for c in self._rows[s] if c != u and c != v][0]
+        self._replace(t, [(u, i, w), (i, v, w)])
+        self._replace(s, [(v, i, z), (i, u, z)])
+
+    def locate(self, p, k):
+        """(triangle, None) when p is strictly inside it, (triangle, (u, v, w)) when on its edge uv."""
+        x, y = float(p[0]), float(p[1])
+        box = self._box[:len(self._rows)]
+        hits = np.flatnonzero((box[:, 0] <= x) & (x <= box[:, 1]) & (box[:, 2] <= y) & (y <= box[:, 3]))
+        for t in hits.tolist():
+            u, v, w = self._rows[t]
+            signs = [orient2d(self._points[a], self._points[b], p) for a, b in ((u, v), (v, w), (w, u))]
+            if NEGATIVE in signs:
+                continue
+            zeros = signs.count(ZERO)
+            if zeros == 0:
+                return t, None
+            if zeros >= 2:
+                raise InputError(f"{p!r} is a vertex of the triangulation already", where=f"point {k}")
+            j = signs.index(ZERO)
+            return t, ((u, v, w), (v, w, u), (w, u, v))[j]
+        raise InputError(f"{p!r} lies outside the region", where=f"point {k}")
+
+    def _replace(self, t, rows):
+        """Put the first row in slot t and append the others, keeping the edge map and boxes."""
+        for a, b in zip(self._rows[t], self._rows[t][1:] + self._rows[t][:1]):
+            del self._owner[(a, b)]
+        slots = [t] + list(range(len(self._rows), len(self._rows) + len(rows) - 1))
+        for slot, row in zip(slots, rows):
+            if slot == len(self._rows):
+                self._rows.append(row)
+            else:
+                self._rows[slot] = row
+            self._own(slot, row)
+            self._set_box(slot, row)
+
+    def _own(self, t, row):
+        u, v, w = row
+        self._owner[(u, v)] = t
+        self._owner[(v, w)] = t
+        self._owner[(w, u)] = t
+
+    def _set_box(self, t, row):
+        corners = self._xy[list(row)]
+        self._box[t] = (corners[:, 0].min(), corners[:, 0].max(), corners[:, 1].min(), corners[:, 1].max())
 
 
 def build_apex_map(triangles, n):
