@@ -46,11 +46,18 @@ import numpy as np
 from .errors import InputError, TriangulationDefectError
 from .validate_chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
                              reduce_on_lines, triangle_edges)
-from .validate_geometry import (beside, boxes, centroid_point, coverage_at, find_ill_formed, orient_rows,
+from .validate_geometry import (beside, boxes, centroid_point, coverage_at, filled_boundary, find_ill_formed,
+                                orient_rows,
                                 on_region_boundary, overlapping_pairs, points_inside_edges, ring_orientations, winding_at)
-from .validate_input import build_problem
+from .validate_input import build_problem, with_points
 
-FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
+FILL_RULES = {  # which winding numbers a fill rule fills
+    "evenodd": lambda w: w % 2 != 0,
+    "nonzero": lambda w: w != 0,
+    "positive": lambda w: w > 0,
+    "negative": lambda w: w < 0,
+    "abs_geq_two": lambda w: abs(w) >= 2,
+}
 MAX_CLASSIFIED = 500  # beyond this many mismatched pieces, the rest are reported unclassified
 
 
@@ -247,8 +254,9 @@ def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=N
         exact equality, and the others are Steiner points.
     allow_steiner : bool
         When False, every triangle corner that is not an input vertex is a defect.
-    fill_rule : None
-        Other fill rules are not implemented yet (NotImplementedError).
+    fill_rule : {None, "evenodd", "nonzero", "positive", "negative", "abs_geq_two"}
+        None (the default) is the strict reading above. With a rule, the rings are taken as given
+        (not re-oriented, crossings allowed) and the region is {p : rule(w(p))}.
 
     Returns
     -------
@@ -272,30 +280,34 @@ def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=N
     'clockwise_triangle'
     """
     if fill_rule is not None:
-        if fill_rule not in FILL_RULES:
+        if fill_rule not in FILL_RULES or not isinstance(fill_rule, str):
             raise InputError(f"unknown fill rule {fill_rule!r}; expected one of {', '.join(FILL_RULES)}",
                              "fill_rule")
-        raise NotImplementedError("validate: fill rules other than the strict default are not implemented yet")
     problem = build_problem(rings, triangles, vertices)
-    return Validation(problem, allow_steiner).run()
+    return Validation(problem, allow_steiner, fill_rule).run()
 
 
 class Validation:
     """One run of the validator; all state lives here, for the length of the call."""
 
-    def __init__(self, problem, allow_steiner):
+    def __init__(self, problem, allow_steiner, fill_rule=None):
         self.problem = problem
         self.allow_steiner = allow_steiner
+        self.fill_rule = fill_rule
         self.defects = []
 
     def run(self):
+        if self.fill_rule is None:
+            p = self.problem
+            orientations = [sign * (1 if k == 0 else -1) for k, sign in enumerate(ring_orientations(p, p.rings))]
+            self.boundary = oriented_boundary_edges(p.rings, orientations)
+        else:
+            self.boundary = self.filled_region_boundary()
         p = self.problem
         tri = p.triangles
         signs = orient_rows(p, tri[:, 0], tri[:, 1], tri[:, 2])
         self.report_bad_orientations(signs)
         steiner = self.find_steiner_points()
-        orientations = [sign * (1 if k == 0 else -1) for k, sign in enumerate(ring_orientations(p, p.rings))]
-        self.boundary = oriented_boundary_edges(p.rings, orientations)
         tri_u, tri_v = triangle_edges(tri)
         residual, survived = cancel_by_id(tri_u, tri_v, *self.boundary)
         pieces, _ = reduce_on_lines(residual, p.exact_point)
@@ -316,6 +328,21 @@ class Validation:
         conforming = valid and not t_junctions and not missing
         return ValidationReport(valid, conforming, self.defects, steiner, t_junctions, deviation, winding,
                                 missing, len(tri))
+
+    def filled_region_boundary(self):
+        """Directed edges (u, v) of the boundary of {rule(w)}, w from the rings as given.
+
+        Crossing points of the rings join the point table (as exact points that are not input
+        vertices; a triangle corner equal to one gets the same id).
+        """
+        p = self.problem
+        raw = oriented_boundary_edges(p.rings, [1] * len(p.rings))
+        pieces = filled_boundary(p, raw, FILL_RULES[self.fill_rule])
+        self.problem = p = with_points(p, {q for piece in pieces for q in piece})
+        ids = {p.exact_point(i): i for i in range(len(p.xy))}
+        u = [ids[a] if jump > 0 else ids[b] for (a, b), jump in pieces.items()]
+        v = [ids[b] if jump > 0 else ids[a] for (a, b), jump in pieces.items()]
+        return np.array(u, dtype=np.int64), np.array(v, dtype=np.int64)
 
     def report_bad_orientations(self, signs):
         p = self.problem
@@ -347,7 +374,9 @@ class Validation:
         """
         p = self.problem
         edge_box = boxes(p.xy, *self.boundary)
-        ill = find_ill_formed(p, self.boundary, self.suspect_box(tri[suspects], pieces))
+        ill = None  # the boundary of a filled region is well formed by construction
+        if self.fill_rule is None:
+            ill = find_ill_formed(p, self.boundary, self.suspect_box(tri[suspects], pieces))
         winding = []
         if ill is not None:
             winding.append(IllFormedInput("ill_formed_input", ill[0], ill[1]))

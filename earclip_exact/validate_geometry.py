@@ -139,7 +139,8 @@ def box_pairs(box, strict):
     width = nx[owner].astype(np.int64)
     gx = cx0[owner].astype(np.int64) + offset % width
     gy = cy0[owner].astype(np.int64) + offset // width
-    key = gx * (int(cy1.max()) + 2) + gy
+    stride = int(cy1.max()) + 2
+    key = gx * stride + gy
     order = np.argsort(key, kind="stable")
     key, owner = key[order], owner[order]
     starts = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
@@ -149,9 +150,8 @@ def box_pairs(box, strict):
     first_pos = np.repeat(np.arange(len(key)), counts)
     second_pos = first_pos + 1 + (np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts))
     i, j = owner[first_pos], owner[second_pos]
-    cell_x = np.floor((np.maximum(xmin[i], xmin[j]) - x0) / side).astype(np.int64)
-    cell_y = np.floor((np.maximum(ymin[i], ymin[j]) - y0) / side).astype(np.int64)
-    here = cell_x * (int(cy1.max()) + 2) + cell_y == key[first_pos]
+    gx0, gy0 = cx0.astype(np.int64), cy0.astype(np.int64)
+    here = np.maximum(gx0[i], gx0[j]) * stride + np.maximum(gy0[i], gy0[j]) == key[first_pos]
     i, j = i[here], j[here]
     extra_i, extra_j = [], []
     for b in np.flatnonzero(big).tolist():
@@ -185,10 +185,12 @@ def overlapping_pairs(problem, tri):
             a, b = tri[first, k], tri[first, (k + 1) % 3]
             outside = np.ones(len(i), dtype=bool)
             for c in range(3):
-                undecided = np.flatnonzero(outside & ~separated)
+                corner = tri[second, c]
+                # a shared corner is on the line (orientation 0) without asking
+                undecided = np.flatnonzero(outside & ~separated & (corner != a) & (corner != b))
                 if len(undecided) == 0:
-                    break
-                o = orient_rows(problem, a[undecided], b[undecided], tri[second[undecided], c])
+                    continue
+                o = orient_rows(problem, a[undecided], b[undecided], corner[undecided])
                 outside[undecided[o > 0]] = False
             separated |= outside
     return np.stack([i[~separated], j[~separated]], axis=1)
@@ -287,7 +289,8 @@ def find_ill_formed(problem, edges, near=None):
         keep = np.flatnonzero((xmin <= near[1]) & (near[0] <= xmax) & (ymin <= near[3]) & (near[2] <= ymax))
     local_box = tuple(b[keep] for b in box)
     pieces = split_into_pieces(problem, u[keep], v[keep], local_box)
-    for p, q, mult in walk_chains(pieces):
+    for chain in walk_chains(pieces):
+        p, q, mult = chain[0]
         left = winding_at(problem, edges, box, beside(p, q, 1))
         for side, w in ((1, left), (-1, left - mult)):
             if w not in (0, 1):
@@ -338,7 +341,10 @@ def strictly_between(p, a, b):
 
 
 def walk_chains(pieces):
-    """Yield one directed piece (p, q, multiplicity > 0) per chain of pieces joined at degree-2 vertices."""
+    """Yield the chains of pieces joined at degree-2 vertices, each a list of directed (p, q, multiplicity > 0).
+
+    Along a chain the face on the left (and the one on the right) stays the same.
+    """
     directed = [(p, q, m) if m > 0 else (q, p, -m) for (p, q), m in pieces.items()]
     degree, outgoing = {}, {}
     for k, (p, q, _) in enumerate(directed):
@@ -349,14 +355,37 @@ def walk_chains(pieces):
     for k in range(len(directed)):
         if seen[k]:
             continue
-        yield directed[k]
-        step = k
+        chain, step = [], k
         while not seen[step]:
             seen[step] = True
+            chain.append(directed[step])
             head = directed[step][1]
             if degree[head] != 2:
                 break
             step = outgoing[head][0]
+        yield chain
+
+
+def filled_boundary(problem, edges, rule):
+    """The oriented boundary of {p : rule(w(p))} for the winding number w of the directed edges.
+
+    Returns {(p, q): multiplicity} over exact points p -> q: each piece of the arrangement of the
+    edges (split at crossings and touching vertices) with multiplicity rule(w on its left) -
+    rule(w on its right), which is 0, 1 or -1; pieces where it is 0 are left out.
+    """
+    u, v = edges
+    out = {}
+    if len(u) == 0:
+        return out
+    box = boxes(problem.xy, u, v)
+    for chain in walk_chains(split_into_pieces(problem, u, v, box)):
+        p, q, mult = chain[0]
+        left = winding_at(problem, edges, box, beside(p, q, 1))
+        jump = int(bool(rule(left))) - int(bool(rule(left - mult)))
+        if jump:
+            for p, q, _ in chain:
+                out[(p, q)] = jump
+    return out
 
 
 def witness_beside(problem, edges, p, q, side):

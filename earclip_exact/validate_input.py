@@ -255,3 +255,17 @@ def number_points(xy, exact):
     points = list(seen)
     uxy = np.array([(float(x), float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
     return ids, uxy, points
+
+
+def with_points(problem, points):
+    """The problem with the exact points that are not in its table yet appended (not input vertices)."""
+    known = {problem.exact_point(i) for i in range(len(problem.xy))}
+    new = sorted(q for q in points if q not in known)
+    if not new:
+        return problem
+    xy = np.vstack([problem.xy, np.array([(float(x), float(y)) for x, y in new], dtype=np.float64)])
+    exact_floats = problem.float_exact and all(float(x) == x and float(y) == y for x, y in new)
+    fractions = None if exact_floats else [problem.exact_point(i) for i in range(len(problem.xy))] + new
+    return Problem(xy, fractions, fractions is None, np.r_[problem.is_input, np.zeros(len(new), dtype=bool)],
+                   np.r_[problem.first_row, np.full(len(new), -1, dtype=np.int64)], problem.rings,
+                   problem.triangles)

@@ -243,5 +243,40 @@ def test_bad_input_raises_input_error(rings, triangles, words):
 def test_unknown_fill_rule_is_an_input_error():
     with pytest.raises(InputError, match="fill rule"):
         validate(SQUARE, [], fill_rule="sideways")
-    with pytest.raises(NotImplementedError):
-        validate(SQUARE, [], fill_rule="evenodd")
+
+
+# ---- fill rules: rings as given, region {rule(w)} ----------------------------------------------
+
+BOWTIE = [[[0, 0], [2, 2], [2, 0], [0, 2]]]  # crosses itself at (1, 1)
+LEFT = [[0, 0], [1, 1], [0, 2]]   # w = +1 there (counter-clockwise lobe)
+RIGHT = [[1, 1], [2, 0], [2, 2]]  # w = -1 there
+
+
+@pytest.mark.parametrize("rule, triangles, valid", [
+    ("nonzero", [LEFT, RIGHT], True), ("evenodd", [LEFT, RIGHT], True),
+    ("positive", [LEFT], True), ("negative", [RIGHT], True), ("abs_geq_two", [], True),
+    ("positive", [LEFT, RIGHT], False), ("negative", [LEFT], False), ("nonzero", [LEFT], False),
+])
+def test_fill_rules_on_a_bowtie(rule, triangles, valid):
+    report = validate(BOWTIE, triangles, fill_rule=rule)
+    assert report.valid == valid
+    assert [s.point for s in report.steiner_points] == ([(1, 1)] if triangles else [])
+
+
+OVERLAPPING = [[[0, 0], [2, 0], [2, 2], [0, 2]], [[1, 1], [3, 1], [3, 3], [1, 3]]]  # w = 2 on [1,2]^2
+MIDDLE = [[[1, 1], [2, 1], [2, 2]], [[1, 1], [2, 2], [1, 2]]]
+RIM = [[[0, 0], [2, 0], [1, 1]], [[2, 0], [2, 1], [1, 1]], [[0, 0], [1, 1], [0, 2]], [[0, 2], [1, 1], [1, 2]],
+       [[2, 1], [3, 1], [2, 2]], [[3, 1], [3, 3], [2, 2]], [[2, 2], [3, 3], [1, 3]], [[1, 3], [1, 2], [2, 2]]]
+
+
+@pytest.mark.parametrize("rule, triangles, area", [
+    ("nonzero", MIDDLE + RIM, 7), ("positive", MIDDLE + RIM, 7), ("abs_geq_two", MIDDLE, 1),
+    ("evenodd", RIM, 6),
+])
+def test_fill_rules_on_overlapping_squares(rule, triangles, area):
+    assert validate(OVERLAPPING, triangles, fill_rule=rule).valid
+    wrong = validate(OVERLAPPING, MIDDLE + RIM if rule == "evenodd" else triangles[1:], fill_rule=rule)
+    assert not wrong.valid
+    expected = 1 if rule == "evenodd" else -F(1, 2)  # the doubled middle counted once more; one half-square missing
+    assert wrong.area_deviation == expected
+    assert validate(OVERLAPPING, [], fill_rule="negative").valid

@@ -1,0 +1,40 @@
+"""The validator shares no code with the triangulator: its modules import only what is allowed."""
+import ast
+import os
+
+import pytest
+
+PACKAGE = os.path.join(os.path.dirname(__file__), "..", "earclip_exact")
+MINE = ["validate.py", "validate_input.py", "validate_chain.py", "validate_geometry.py", "render.py",
+        "compare.py", "cmd_validate.py", "cmd_render.py"]
+ALLOWED_LOCAL = {"errors", "formats", "validate", "validate_input", "validate_chain", "validate_geometry",
+                 "render", "cmd_validate"}
+ALLOWED_TOP = {"numpy", "predicates", "earclip_exact"}
+PEERS = {"mapbox_earcut", "earcut", "triangle", "shapely", "manifold3d"}  # compare.py's workers only
+
+
+def imports_of(path):
+    tree = ast.parse(open(path, encoding="utf-8").read())
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield 0, alias.name
+        elif isinstance(node, ast.ImportFrom):
+            yield node.level, node.module or ""
+
+
+@pytest.mark.parametrize("name", MINE)
+def test_imports_follow_the_graph(name):
+    import sys
+    stdlib = set(sys.stdlib_module_names)
+    for level, module in imports_of(os.path.join(PACKAGE, name)):
+        top = module.split(".")[0]
+        if level:
+            assert top in ALLOWED_LOCAL, f"{name} imports .{module}"
+        elif top == "earclip_exact":
+            assert module.split(".")[1] in ALLOWED_LOCAL, f"{name} imports {module}"
+        elif top == "predicates":
+            assert module == "predicates", f"{name} imports {module}, not the public API"
+        else:
+            assert top in stdlib or top == "numpy" or (name == "compare.py" and top in PEERS), \
+                f"{name} imports {module}"
