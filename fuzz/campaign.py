@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 from .families import ILL_FORMED_FAMILIES
 from .judge import judge, primary_kind
+from .oracle import signed_area2
 from .targets import Target
 
 ROUND_EXAMPLES = 200
@@ -167,13 +168,20 @@ def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None,
                 rings, kinds, message = reduce_case(target, found.family, found.rings, found.kinds,
                                                     found.message, time.monotonic() + shrink_seconds)
                 path = save_case(out_dir, target_name, found.family, rings, kinds, seed, message)
-                tally.saved.append(path)
+                if path not in tally.saved:  # the same shrunk case can be found twice
+                    tally.saved.append(path)
                 tally.saved_by_kind[kind] = tally.saved_by_kind.get(kind, 0) + 1
             round_number += 1
     show(force=True)
     if live:
         progress.write("\n")
     return tally
+
+
+def region_area2(rings):
+    """Twice the area of a well-formed polygon's region: |outer| minus the holes, exactly."""
+    areas = [abs(signed_area2(ring)) for ring in rings]
+    return areas[0] - sum(areas[1:])
 
 
 def is_well_formed(rings):
@@ -200,19 +208,22 @@ def reduce_case(target, family, rings, kinds, message, deadline):
     """Greedily delete holes and vertices while the case stays well formed and keeps its kind.
 
     Hypothesis shrinks the draws of the strategies; this shrinks the polygon itself, which finds
-    what the construction cannot remove (a guard vertex, a hole that plays no part).
+    what the construction cannot remove (a guard vertex, a hole that plays no part). A region of
+    positive area keeps a positive area, so that the reduction does not drift into the different
+    (and less telling) failures of empty polygons.
     """
     kind = primary_kind(kinds)
     if family in ILL_FORMED_FAMILIES or kind == "timeout":
         return rings, kinds, message
     rings = [[tuple(p) for p in ring] for ring in rings]
+    keep_area = region_area2(rings) > 0
     progress = True
     while progress and time.monotonic() < deadline:
         progress = False
         for candidate in smaller_cases(rings):
             if time.monotonic() >= deadline:
                 break
-            if not is_well_formed(candidate):
+            if (keep_area and region_area2(candidate) <= 0) or not is_well_formed(candidate):
                 continue
             outcome = target.run(candidate)
             got = judge(candidate, outcome, family)
