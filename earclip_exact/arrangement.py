@@ -12,8 +12,10 @@ holding the lower-left corner of the boxes' intersection, and decided by exact p
 work is about the number of edges plus the number of pairs sharing a cell, so short edges (the
 usual case) cost O(n + k) for k crossings; edges spanning many cells cost more.
 """
+import math
 from fractions import Fraction
 
+import numpy as np
 from predicates import orient2d
 
 from .spatial import Grid
@@ -127,6 +129,28 @@ def _edge_boxes(points, edges):
     return boxes
 
 
+def _cell_count(boxes):
+    """How many grid cells to ask for: cells about as wide and high as the average edge box.
+
+    A grid of n cells suits edges spread over the plane, but a polygon's edges follow curves:
+    with n cells a cell then holds about sqrt(n) edges and the pairs cost n^1.5. Cells the size
+    of an edge keep a few edges a cell; empty cells cost nothing (the grid is a dict). Never
+    fewer than n cells, nor more than (16 n)^2.
+    """
+    n = len(boxes)
+    box = np.array(boxes, dtype=np.float64)  # approximations: the grid is a filter only
+    width = float(box[:, 2].max() - box[:, 0].min())
+    height = float(box[:, 3].max() - box[:, 1].min())
+    mean_w = float(np.mean(box[:, 2] - box[:, 0]))
+    mean_h = float(np.mean(box[:, 3] - box[:, 1]))
+    side = math.sqrt(n)
+    for extent, mean in ((width, mean_w), (height, mean_h)):
+        if extent > 0 and mean > 0 and math.isfinite(extent / mean):
+            side = max(side, min(extent / mean, 16.0 * n))
+    side = min(side, 16.0 * n)
+    return int(side) ** 2
+
+
 def _meet_candidates(splitter, boxes, grid):
     """Test every pair of edges whose boxes meet, once each, in the cell of the overlap's corner."""
     side = grid.side
@@ -178,7 +202,7 @@ def split_edges(points, edges):
     if not edges:
         return [], 0
     boxes = _edge_boxes(points, edges)
-    grid = Grid(*_bounding_box(points), len(edges))
+    grid = Grid(*_bounding_box(points), _cell_count(boxes))
     for k, box in enumerate(boxes):
         grid.add_box(k, *box)
     splitter = _Splitter(points, edges)

@@ -94,31 +94,51 @@ def read_rings_as_given(polygon):
     return points, representative, edges
 
 
-def _in_lower_half(c, q):
-    """True when the direction c -> q has angle in [pi, 2 pi): decided by comparisons only.
+def approximations(points):
+    """Nearest float64 of each coordinate: rounding is monotone, so a < b when float(a) < float(b)."""
+    return [(x if type(x) is float else float(x), y if type(y) is float else float(y))
+            for x, y in points]
 
-    (Subtracting a Fraction from a float gives a float in Python, so differences of mixed
-    coordinates are not exact; comparisons of mixed numbers are.)
+
+def _in_lower_half(c, q, fc, fq):
+    """True when the direction c -> q has angle in [pi, 2 pi): (y, x) of q below that of c.
+
+    Decided by comparisons only: subtracting a Fraction from a float gives a float in Python, so
+    differences of mixed coordinates are not exact, but comparisons are. The float
+    approximations ``fc``, ``fq`` decide whenever they differ (monotone rounding); only ties
+    compare the exact numbers, which is slow for a Fraction against a float.
     """
-    return q[1] < c[1] or (q[1] == c[1] and q[0] < c[0])
+    if fq[1] != fc[1]:
+        return fq[1] < fc[1]
+    if q[1] != c[1]:
+        return q[1] < c[1]
+    if fq[0] != fc[0]:
+        return fq[0] < fc[0]
+    return q[0] < c[0]
 
 
-def sort_around(center, neighbours, points):
+def lexicographic_key(points, approx):
+    """Sort key of point ids by exact (x, y), with the float approximations deciding first."""
+    return lambda v: (approx[v][0], points[v][0], approx[v][1], points[v][1])
+
+
+def sort_around(center, neighbours, points, approx):
     """Neighbour point ids sorted counter-clockwise by direction from `center`, from angle 0.
 
     Like ``boundary.sort_around``, but exact for points mixing floats and Fractions.
     """
-    c = points[center]
+    c, fc = points[center], approx[center]
     if len(neighbours) == 2:  # the common case: one comparison
         p, q = neighbours
-        hp, hq = _in_lower_half(c, points[p]), _in_lower_half(c, points[q])
+        hp = _in_lower_half(c, points[p], fc, approx[p])
+        hq = _in_lower_half(c, points[q], fc, approx[q])
         if hp != hq:
             return [p, q] if hq else [q, p]
         return [p, q] if orient2d(c, points[p], points[q]) > 0 else [q, p]
 
     def compare(p, q):
-        hp = _in_lower_half(c, points[p])
-        hq = _in_lower_half(c, points[q])
+        hp = _in_lower_half(c, points[p], fc, approx[p])
+        hq = _in_lower_half(c, points[q], fc, approx[q])
         if hp != hq:
             return hp - hq
         return -int(orient2d(c, points[p], points[q]))
@@ -129,23 +149,23 @@ def sort_around(center, neighbours, points):
 class _Star:
     """The pieces around one vertex, counter-clockwise from angle 0, with their w steps."""
 
-    def __init__(self, v, steps, points):
-        self.order = sort_around(v, list(steps), points)
+    def __init__(self, v, steps, points, approx):
+        self.order = sort_around(v, list(steps), points, approx)
         self.steps = [steps[n] for n in self.order]  # +m outgoing, -m incoming
 
 
-def _stars(net, points):
+def _stars(net, points, approx):
     steps = {}
     for (u, v), m in net.items():
         steps.setdefault(u, {})[v] = m
         steps.setdefault(v, {})[u] = -m
-    return {v: _Star(v, s, points) for v, s in steps.items()}
+    return {v: _Star(v, s, points, approx) for v, s in steps.items()}
 
 
-def _first_towards_minus_x(v, star, points):
+def _first_towards_minus_x(v, star, points, approx):
     """Index of the first piece counter-clockwise from the direction -x at v."""
     for i, n in enumerate(star.order):
-        if _in_lower_half(points[v], points[n]):
+        if _in_lower_half(points[v], points[n], approx[v], approx[n]):
             return i
     return 0
 
@@ -176,7 +196,8 @@ def _assign_sectors(v, star, start, w_before, left, points):
 
 def left_windings(net, points):
     """Winding number left of every net piece: {(u, v): w} for the piece keys of ``cancel_pieces``."""
-    stars = _stars(net, points)
+    approx = approximations(points)
+    stars = _stars(net, points, approx)
     left = {}
     if not stars:
         return left
@@ -186,11 +207,11 @@ def left_windings(net, points):
     # The grid of pieces is built when a second component needs a ray cast.
     grid = None
     visited = set()
-    for v0 in sorted(stars, key=points.__getitem__):
+    for v0 in sorted(stars, key=lexicographic_key(points, approx)):
         if v0 in visited:
             continue
         star = stars[v0]
-        start = _first_towards_minus_x(v0, star, points)
+        start = _first_towards_minus_x(v0, star, points, approx)
         if not visited:
             w0 = 0  # the first component's smallest vertex: nothing lies left of it
         else:
@@ -281,7 +302,8 @@ def build_fill_boundary(polygon, fill_rule):
     for a, b in kept:
         neighbours.setdefault(a, []).append(b)
         neighbours.setdefault(b, []).append(a)
-    around = {v: (sort_around(v, ns, points), None) for v, ns in neighbours.items()}
+    approx = approximations(points)
+    around = {v: (sort_around(v, ns, points, approx), None) for v, ns in neighbours.items()}
     return Boundary(points, representative, trace_loops(kept, around), new_points)
 
 
