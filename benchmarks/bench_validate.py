@@ -5,7 +5,9 @@ Run: python benchmarks/bench_validate.py [--repeat N] [--sizes 1000,10000,100000
 Part 1, on every earcut fixture: mapbox_earcut's time to triangulate (best of N) and the
 validator's time to validate that result (best of N), both measured in this run, and their ratio;
 totals over all fixtures, and over the fixtures where earcut's result is valid.
-Part 2, growth: star-shaped polygons with n vertices (n - 2 triangles), same measurements.
+Part 2, growth: wavy strips with n vertices (n - 2 triangles, all local), then star-shaped
+polygons, whose earcut triangulation is a fan of long slivers with overlapping bounding boxes (the
+worst case of the bounding-box candidate search). Times are CPU seconds (time.process_time).
 Nothing here is asserted; the numbers are printed.
 """
 import argparse
@@ -26,11 +28,12 @@ FIXTURES = os.path.join(HERE, "..", "tests", "data", "earcut")
 
 
 def best_time(function, repeat):
+    """Best CPU time (time.process_time: robust on a busy machine) of `repeat` calls, and the result."""
     best = math.inf
     for _ in range(repeat):
-        started = time.perf_counter()
+        started = time.process_time()
         result = function()
-        best = min(best, time.perf_counter() - started)
+        best = min(best, time.process_time() - started)
     return best, result
 
 
@@ -46,6 +49,15 @@ def star(n):
     angle = 2 * np.pi * np.arange(n) / n
     radius = np.where(np.arange(n) % 2 == 0, 1.0, 0.6) + 0.05 * np.sin(7 * angle)
     return [np.stack([radius * np.cos(angle), radius * np.sin(angle)], axis=1).tolist()]
+
+
+def strip(n):
+    """A long wavy strip with n vertices: earcut's triangles stay local (no long slivers)."""
+    half = n // 2
+    x = np.arange(half, dtype=np.float64)
+    bottom = np.stack([x, 0.3 * np.sin(x * 0.7)], axis=1)
+    top = np.stack([x[::-1], 2.0 + 0.3 * np.cos(x[::-1] * 0.9)], axis=1)
+    return [np.concatenate([bottom, top]).tolist()]
 
 
 def bench_fixtures(repeat):
@@ -70,14 +82,14 @@ def bench_fixtures(repeat):
               f"ratio {tv / te:.1f}")
 
 
-def bench_growth(sizes, repeat):
-    print(f"\n{'star vertices':>13s} {'triangles':>9s} {'earcut ms':>10s} {'validate ms':>12s} {'ratio':>7s} "
-          f"{'us/triangle':>12s}")
+def bench_growth(shape, sizes, repeat):
+    print(f"\n{shape.__name__ + ' vertices':>15s} {'triangles':>9s} {'earcut ms':>10s} {'validate ms':>12s} "
+          f"{'ratio':>7s} {'us/triangle':>12s}")
     for n in sizes:
-        rings = star(n)
+        rings = shape(n)
         t_earcut, triangles = best_time(lambda: earcut(rings), repeat)
         t_validate, report = best_time(lambda: validate(rings, triangles), max(1, repeat // 2))
-        print(f"{n:13d} {len(triangles):9d} {t_earcut * 1e3:10.2f} {t_validate * 1e3:12.1f} "
+        print(f"{n:15d} {len(triangles):9d} {t_earcut * 1e3:10.2f} {t_validate * 1e3:12.1f} "
               f"{t_validate / t_earcut:7.1f} {t_validate / max(len(triangles), 1) * 1e6:12.2f}"
               f"  {'valid' if report.valid else 'INVALID'}")
 
@@ -85,10 +97,13 @@ def bench_growth(sizes, repeat):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
-    parser.add_argument("--sizes", default="1000,10000,100000")
+    parser.add_argument("--sizes", default="1000,10000,100000", help="vertex counts of the wavy strips")
+    parser.add_argument("--star-sizes", default="1000,3000",
+                        help="vertex counts of the stars (earcut fans of long slivers: the worst case)")
     args = parser.parse_args()
     bench_fixtures(args.repeat)
-    bench_growth([int(s) for s in args.sizes.split(",")], args.repeat)
+    bench_growth(strip, [int(s) for s in args.sizes.split(",")], args.repeat)
+    bench_growth(star, [int(s) for s in args.star_sizes.split(",")], args.repeat)
 
 
 if __name__ == "__main__":
