@@ -32,6 +32,15 @@ w = 2 somewhere (say two outer rings overlapping) no set of non-overlapping tria
 boundary B, and reading the region as {w = 1} would silently drop the doubled part; such input
 is reported as ``ill_formed_input`` with an exact witness point on no edge and its winding number.
 
+Fill rules
+----------
+With ``fill_rule`` the rings are taken as given (not re-oriented) and the region is
+R = {p : rule(w(p))}. The ring edges are split at every crossing and every vertex touching another
+edge; w on both sides of each piece is computed exactly (once per chain of pieces, by a ray from a
+symbolically perturbed point), and the piece enters a new boundary chain B' with multiplicity
+rule(w on its left) - rule(w on its right). The winding number of B' is the indicator of R, so
+the same three checks with B' in place of B prove that the triangles tile R.
+
 Floats serve only to pick candidates (bounding boxes of rounded coordinates, which never lose a
 true candidate because rounding to nearest is monotone); every decision is an exact predicate or
 exact rational arithmetic. When the triangulation is not valid, each nonzero interval of 3 is

@@ -45,14 +45,20 @@ def oriented_boundary_edges(rings, orientations):
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
     lengths = np.array([len(ids) for ids, _ in kept], dtype=np.int64)
     a = np.concatenate([ids for ids, _ in kept])
-    nxt = np.arange(1, len(a) + 1)
-    starts = np.cumsum(lengths) - lengths
-    nxt[starts + lengths - 1] = starts
-    b = a[nxt]
+    b = a[next_in_ring(lengths)]
     reverse = np.repeat(np.array([sign < 0 for _, sign in kept]), lengths)
     a, b = np.where(reverse, b, a), np.where(reverse, a, b)
     keep = a != b
     return a[keep], b[keep]
+
+
+def next_in_ring(lengths):
+    """For rings laid end to end with these lengths: the position of each vertex's successor."""
+    lengths = np.asarray(lengths, dtype=np.int64)
+    nxt = np.arange(1, int(lengths.sum()) + 1)
+    starts = np.cumsum(lengths) - lengths
+    nxt[starts + lengths - 1] = starts
+    return nxt
 
 
 def triangle_edges(triangles):

@@ -15,6 +15,8 @@ import numpy as np
 
 from predicates import intersection_point, orient2d, orient2d_batch
 
+from .validate_chain import next_in_ring
+
 _DEKKER_SPLITTER = 134217729.0  # 2**27 + 1
 _MAX_CELLS = 64  # a box over more grid cells than this is paired directly
 _SAFE_LOW, _SAFE_HIGH = 2.0 ** -400, 2.0 ** 400  # where two_product is exact and fsum cannot underflow
@@ -70,15 +72,6 @@ def ring_orientations(problem, rings):
         signs[k] = (total > 0) - (total < 0)
         start += n
     return signs
-
-
-def next_in_ring(lengths):
-    """For rings laid end to end with these lengths: the position of each vertex's successor."""
-    lengths = np.asarray(lengths, dtype=np.int64)
-    nxt = np.arange(1, int(lengths.sum()) + 1)
-    starts = np.cumsum(lengths) - lengths
-    nxt[starts + lengths - 1] = starts
-    return nxt
 
 
 def exact_ring_orientation(problem, ids):
