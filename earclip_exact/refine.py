@@ -13,9 +13,9 @@ of the vertices and boundary edges, with no new vertices and the same triangle c
 Ties: a canonical rule
 ----------------------
 Where four or more vertices are cocircular the CDT is not unique. Ties are broken by symbolic
-perturbation: vertex p is lifted to ``(x, y, x**2 + y**2 + eps**rank(p))``, eps infinitesimal,
-rank(p) the position of p in the lexicographic order of the vertices' coordinates *in a canonical
-frame* F (below). When ``incircle`` is exactly zero the four points are distinct, cocircular and
+perturbation: vertex p is lifted to ``(x, y, x**2 + y**2 + eps**rank(p))``, eps a positive
+infinitesimal, rank(p) = 1, 2, ... the position of p in the lexicographic order of the vertices'
+coordinates *in a canonical frame* F (below). When ``incircle`` is exactly zero the four points are distinct, cocircular and
 no three are collinear, so the perturbed determinant has the sign of the cofactor of the
 lexicographically smallest of them (``break_tie``): that point is lifted highest, and the
 diagonal avoiding it wins.

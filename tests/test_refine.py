@@ -1,4 +1,4 @@
-"""refine: valid, conforming, locally Delaunay (Fraction oracle), equal to Triangle's CDT, canonical.
+"""refine: valid, conforming, locally Delaunay (Fraction oracle), Triangle's CDT, canonical.
 
 Every expected answer comes from an oracle that shares no code with ``earclip_exact.refine``:
 exact Fraction determinants written here, ``tests/oracle.py``, the validator, and Shewchuk's
@@ -15,7 +15,6 @@ import pytest
 from earclip_exact.api import triangulate
 from earclip_exact.errors import InvalidPolygonError
 from earclip_exact.refine import refine
-from earclip_exact.result import Triangulation
 from earclip_exact.validate import validate
 from oracle import TRANSFORMS, region_area2, transform_rings
 
@@ -144,8 +143,8 @@ def test_refine_on_fraction_coordinates():
 
 # ---- the same triangles as Shewchuk's Triangle where there are no ties ------------------------
 
-def triangle_cdt(rings):
-    """Triangle's constrained Delaunay triangulation ('p') of the rings' points and edges."""
+def triangle_cdt(rings, points=()):
+    """Triangle's constrained Delaunay triangulation ('p') of the rings' points and edges (+ points)."""
     import triangle
     index, segments = {}, set()
     for ring in rings:
@@ -153,6 +152,8 @@ def triangle_cdt(rings):
         for a, b in zip(ids, ids[1:] + ids[:1]):
             if a != b:
                 segments.add((min(a, b), max(a, b)))
+    for p in points:
+        index.setdefault(exact(p), len(index))
     out = triangle.triangulate({"vertices": np.array([[float(x), float(y)] for x, y in index], float),
                                 "segments": np.array(sorted(segments))}, "pQ")
     return len(index), out
@@ -296,8 +297,9 @@ def perturbed_incircle(quad, frame):
     for p in quad[:3]:
         # the third column may be lift(p) - lift(d) instead of |p - d|**2: they differ by
         # multiples of the first two columns
-        lift = p[0] ** 2 + p[1] ** 2 + eps ** (ranks[p] + 1) - pd[0] ** 2 - pd[1] ** 2 - eps ** (ranks[pd] + 1)
-        m.append((p[0] - pd[0], p[1] - pd[1], lift))
+        lift_p = p[0] ** 2 + p[1] ** 2 + eps ** (ranks[p] + 1)
+        lift_d = pd[0] ** 2 + pd[1] ** 2 + eps ** (ranks[pd] + 1)
+        m.append((p[0] - pd[0], p[1] - pd[1], lift_p - lift_d))
     (a1, a2, a3), (b1, b2, b3), (c1, c2, c3) = m
     det = a1 * (b2 * c3 - b3 * c2) - a2 * (b1 * c3 - b3 * c1) + a3 * (b1 * c2 - b2 * c1)
     return (det > 0) - (det < 0)

@@ -5,19 +5,22 @@ Shewchuk's Triangle, and hand-made expectations for the errors.
 """
 import json
 import math
+import random
 from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import example, given, settings
+from hypothesis import strategies as st
 
 from earclip_exact.api import triangulate
 from earclip_exact.errors import InputError
 from earclip_exact.refine import insert_points
 from earclip_exact.validate import validate
 from oracle import TRANSFORMS, transform_rings
-from test_refine import (INVERSE, count_ties, exact, grid_boundary_ring, half_edges, incircle_exact, interior_quads,
-                         symmetries, triangle_set)
+from test_refine import (INVERSE, count_ties, exact, grid_boundary_ring, half_edges, incircle_exact,
+                         interior_quads, symmetries, triangle_cdt, triangle_set)
 
 DATA = Path(__file__).parent / "data" / "earcut"
 
@@ -79,7 +82,6 @@ def test_fraction_and_numpy_points():
 
 
 def test_matches_triangle_with_points_on_a_fixture():
-    import triangle
     rings = json.loads((DATA / "dude.json").read_text())
     base = triangulate(rings)
     # rounded centroids of a few triangles: inside the region (checked by insert_points' errors)
@@ -87,16 +89,9 @@ def test_matches_triangle_with_points_on_a_fixture():
     points = [tuple(map(float, c)) for c in corners.mean(axis=1)]
     after = insert_checked(rings, points)
     assert count_ties(after) == 0
-    index, segments = {}, set()
-    for ring in rings:
-        ids = [index.setdefault(tuple(p), len(index)) for p in ring]
-        segments |= {(min(a, b), max(a, b)) for a, b in zip(ids, ids[1:] + ids[:1]) if a != b}
-    for p in points:
-        index.setdefault(p, len(index))
-    out = triangle.triangulate({"vertices": np.array(list(index), float),
-                                "segments": np.array(sorted(segments))}, "pQ")
-    assert len(out["vertices"]) == len(index)
-    theirs = {frozenset((Fraction(x), Fraction(y)) for x, y in out["vertices"][row]) for row in out["triangles"]}
+    n_points, out = triangle_cdt(rings, points)
+    assert len(out["vertices"]) == n_points
+    theirs = {frozenset(exact(p) for p in out["vertices"][row]) for row in out["triangles"].tolist()}
     assert triangle_set(after) <= theirs  # and validate proved they tile the region
 
 
@@ -130,3 +125,28 @@ def test_point_in_a_hole_is_outside():
     rings = [[(0, 0), (9, 0), (9, 9), (0, 9)], [(3, 3), (6, 3), (6, 6), (3, 6)]]
     with pytest.raises(InputError, match="outside"):
         insert_points(triangulate(rings), [(4, 4)])
+
+
+lattice_points = st.lists(st.tuples(st.integers(1, 11), st.integers(1, 7)), min_size=1, max_size=25,
+                          unique=True)
+
+
+@settings(max_examples=40, deadline=None)
+@given(lattice_points, st.randoms(use_true_random=False))
+@example([(3, 4), (2, 2), (4, 2), (2, 6), (4, 6)], random.Random(0))  # cocircular around (3, 4)
+def test_random_lattice_points_in_an_l_shape(points, rnd):
+    # an L-shaped region (reflex corner at (6, 4)), so constraints matter; lattice points make ties
+    rings = [[(0, 0), (12, 0), (12, 4), (6, 4), (6, 8), (0, 8)]]
+    points = [p for p in points if not (p[0] >= 6 and p[1] >= 4)]
+    if not points:
+        return
+    after = insert_checked(rings, points)
+    shuffled = points[:]
+    rnd.shuffle(shuffled)
+    reversed_ring = [rings[0][::-1]]
+    assert triangle_set(insert_points(triangulate(reversed_ring), shuffled)) == triangle_set(after)
+    if not count_ties(after):
+        n_points, out = triangle_cdt(rings, points)
+        assert len(out["vertices"]) == n_points
+        theirs = {frozenset(exact(p) for p in out["vertices"][row]) for row in out["triangles"].tolist()}
+        assert triangle_set(after) <= theirs
