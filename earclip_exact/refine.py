@@ -15,10 +15,12 @@ Ties: a canonical rule
 Where four or more vertices are cocircular the CDT is not unique. Ties are broken by symbolic
 perturbation: vertex p is lifted to ``(x, y, x**2 + y**2 + eps**rank(p))``, eps a positive
 infinitesimal, rank(p) = 1, 2, ... the position of p in the lexicographic order of the vertices'
-coordinates *in a canonical frame* F (below). When ``incircle`` is exactly zero the four points are distinct, cocircular and
-no three are collinear, so the perturbed determinant has the sign of the cofactor of the
-lexicographically smallest of them (``break_tie``): that point is lifted highest, and the
-diagonal avoiding it wins.
+coordinates *in a canonical frame* F (below). When ``incircle`` of a flip candidate (two
+positive triangles abc, bad) is exactly zero, the four points are cocircular and no three are
+collinear, so the perturbed determinant has the sign of the cofactor of the lexicographically
+smallest of them (``break_tie``): that point is lifted highest, and the diagonal avoiding it
+wins. (Two vertices with equal coordinates make a degenerate quadrilateral, which is not
+flipped.)
 
 The canonical frame F is the one of the eight exact maps (x, y) -> (+-x, +-y) or (+-y, +-x) that
 makes the sorted list of used vertex coordinates lexicographically smallest (then the sorted
@@ -42,8 +44,14 @@ elsewhere; no triangulation can come back, and there are finitely many. The pred
 exact and the perturbation a strict order, "strictly" is decided exactly: there is no tolerance
 that could let two flips undo each other.
 
+Interior points
+---------------
+``insert_points`` locates each point exactly, splits its triangle in three (or the two
+triangles on its edge in four), then runs the same flips over every interior edge, with the
+frame chosen over all vertices: the result is the canonical CDT of the region and the points.
+
 Data layout
------------
+------------
 One dict ``apex`` maps a directed edge, as the integer key ``u * n + v``, to the third corner w
 of the counter-clockwise triangle (u, v, w). The twin key ``v * n + u`` gives the triangle on the
 other side; a flip rewrites six entries and deletes two. A stack of undirected edges holds the

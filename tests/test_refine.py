@@ -141,6 +141,20 @@ def test_refine_on_fraction_coordinates():
         == region_area2(rings)
 
 
+def test_refine_on_fill_rule_output_with_rational_crossing_points():
+    from earclip_exact.api import triangulate_rings
+    pentagram = [[(0, 10), (6, -8), (-9, 3), (9, 3), (-6, -8)]]
+    before = triangulate_rings(pentagram, "nonzero")
+    after = triangulate_rings(pentagram, "nonzero", refine=True)
+    assert len(after.points) > len(pentagram[0]) and any(isinstance(p[0], Fraction) for p in after.points)
+    assert len(after.triangles) == len(before.triangles)
+    areas = [orient_exact(*(after.points[i] for i in row)) for row in after.triangles.tolist()]
+    assert min(areas) > 0
+    assert sum(areas) == sum(orient_exact(*(before.points[i] for i in row)) for row in before.triangles.tolist())
+    assert boundary_edges(after) == boundary_edges(before)
+    assert all(incircle_exact(*quad) <= 0 for quad in interior_quads(after))
+
+
 # ---- the same triangles as Shewchuk's Triangle where there are no ties ------------------------
 
 def triangle_cdt(rings, points=()):
