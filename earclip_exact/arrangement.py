@@ -129,6 +129,13 @@ def _edge_boxes(points, edges):
     return boxes
 
 
+def _half_float(value):
+    try:
+        return 0.5 * (value if type(value) is float else float(value))
+    except OverflowError:
+        return math.inf if value > 0 else -math.inf
+
+
 def _cell_count(boxes):
     """How many grid cells to ask for: cells about as wide and high as the average edge box.
 
@@ -138,11 +145,13 @@ def _cell_count(boxes):
     fewer than n cells, nor more than (16 n)^2.
     """
     n = len(boxes)
-    box = np.array(boxes, dtype=np.float64)  # approximations: the grid is a filter only
-    width = float(box[:, 2].max() - box[:, 0].min())
-    height = float(box[:, 3].max() - box[:, 1].min())
-    mean_w = float(np.mean(box[:, 2] - box[:, 0]))
-    mean_h = float(np.mean(box[:, 3] - box[:, 1]))
+    # Halved float approximations (no overflow in the differences): the grid is a filter only.
+    box = np.array([[_half_float(v) for v in b] for b in boxes], dtype=np.float64)
+    with np.errstate(all="ignore"):  # an infinite mean only means: keep n cells
+        width = float(box[:, 2].max() - box[:, 0].min())
+        height = float(box[:, 3].max() - box[:, 1].min())
+        mean_w = float(np.mean(box[:, 2] - box[:, 0]))
+        mean_h = float(np.mean(box[:, 3] - box[:, 1]))
     side = math.sqrt(n)
     for extent, mean in ((width, mean_w), (height, mean_h)):
         if extent > 0 and mean > 0 and math.isfinite(extent / mean):

@@ -31,6 +31,7 @@ line), and change the area by a few ulps. ``check_rounded`` decides exactly whet
 mesh is still valid.
 """
 import functools
+import math
 from fractions import Fraction
 
 from predicates import orient2d
@@ -94,10 +95,19 @@ def read_rings_as_given(polygon):
     return points, representative, edges
 
 
+def _approximate(value):
+    """Nearest float64 of an exact number, +-inf beyond the float range (still monotone)."""
+    if type(value) is float:
+        return value
+    try:
+        return float(value)
+    except OverflowError:
+        return math.inf if value > 0 else -math.inf
+
+
 def approximations(points):
-    """Nearest float64 of each coordinate: rounding is monotone, so a < b when float(a) < float(b)."""
-    return [(x if type(x) is float else float(x), y if type(y) is float else float(y))
-            for x, y in points]
+    """Float approximations of the points: rounding is monotone, so a < b when float(a) < float(b)."""
+    return [(_approximate(x), _approximate(y)) for x, y in points]
 
 
 def _in_lower_half(c, q, fc, fq):
@@ -390,6 +400,13 @@ def check_rounded(triangulation):
     >>> r = check_rounded(t)
     >>> r.moved, r.valid  # the crossing (3/2, 1/2) is a float: nothing moved
     ([], True)
+    >>> t = triangulate([[(0, 0), (3, 1), (3, 0), (0, 1)], [(0, 0), (1, 3), (2, 0)]],
+    ...                 fill_rule="evenodd")
+    >>> r = check_rounded(t)  # two of the four crossings are not floats
+    >>> [t.exact_vertices[i] for i in r.moved]
+    [(Fraction(3, 10), Fraction(9, 10)), (Fraction(9, 5), Fraction(3, 5))]
+    >>> r.valid, r.area_change != 0
+    (True, True)
     """
     exact = triangulation.exact_vertices
     rounded = [tuple(row) for row in triangulation.vertices.tolist()]

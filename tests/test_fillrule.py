@@ -7,6 +7,7 @@ from earclip_exact.api import triangulate, triangulate_rings
 from earclip_exact.errors import InputError
 from earclip_exact.fillrule import check_rounded
 from earclip_exact.result import Triangulation
+from earclip_exact.validate import validate
 
 from test_fillrule_oracle import (RULES, exact_coords, region_area, ring_edges, tiling_defect,
                                   winding)
@@ -67,6 +68,7 @@ def test_shape_tiles_its_region(name, rule):
     rings = SHAPES[name]
     t = triangulate(rings, fill_rule=rule)
     assert tiling_defect(rings, exact_coords(t), rule) is None
+    assert validate(rings, t.triangles, vertices=t.exact_vertices, fill_rule=rule).valid
     assert used_vertices_are_distinct(t)
     assert np.array_equal(t.vertices[:t.n_input], np.array(
         [p for ring in rings for p in ring], dtype=float))

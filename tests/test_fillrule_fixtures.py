@@ -4,8 +4,9 @@ Fixtures without crossings: the rings are re-oriented (and doubled, or reversed)
 region is the strict region (ring 0 outer, the others holes), which ``validate`` checks exactly:
 evenodd on the rings as given; nonzero on outer counter-clockwise, holes clockwise; positive and
 abs_geq_two on those rings taken twice (w in {0, 2}); negative on them reversed (w in {0, -1}).
-Fixtures that cross themselves: the exact slab oracle (small ones), or exact area per winding
-number, triangle orientation and coverage at sample points (large ones).
+Fixtures that cross themselves: the exact slab oracle (small ones), or the winding number against
+coverage at sample points (large ones). Every result is also checked by ``validate`` with the
+rule, on the rings as triangulated.
 """
 import json
 import random
@@ -18,8 +19,8 @@ import pytest
 from earclip_exact.api import triangulate
 from earclip_exact.validate import validate
 
-from test_fillrule_oracle import (RULES, area_by_winding, cross, exact_coords, ring_edges,
-                                  rule_holds, tiling_defect, winding)
+from test_fillrule_oracle import (RULES, cross, exact_coords, ring_edges, rule_holds,
+                                  tiling_defect, winding)
 
 DATA = Path(__file__).parent / "data" / "earcut"
 NAMES = sorted(p.stem for p in DATA.glob("*.json") if p.stem != "expected")
@@ -64,12 +65,18 @@ def float_coords(t):
     return np.array([[t.vertices[v] for v in row] for row in t.triangles.tolist()]).reshape(-1, 3, 2)
 
 
+def check_with_validator(rings, t, rule):
+    report = validate(rings, t.triangles, vertices=t.exact_vertices, fill_rule=rule)
+    assert report.valid, report.defects[:3]
+
+
 def check_strict_region(rings, rule):
     given = rings_for_strict_region(rings, rule)
     t = triangulate(given, fill_rule=rule)
     assert len(t.vertices) == t.n_input  # no crossings, no new vertices
     report = validate(rings, float_coords(t))
     assert report.valid, report.defects[:3]
+    check_with_validator(given, t, rule)
 
 
 def sample_points(rings, count, seed):
@@ -99,12 +106,11 @@ def coverage(coords, boxes, p):
     return count
 
 
-def check_large_crossing(rings, rule, areas):
+def check_large_crossing(rings, rule):
     t = triangulate(rings, fill_rule=rule)
+    check_with_validator(rings, t, rule)
     coords = exact_coords(t)
     assert all(cross(*tri) > 0 for tri in coords)
-    expected = sum((a for w, a in areas.items() if rule_holds(w, rule)), Fraction(0))
-    assert sum((cross(*tri) / 2 for tri in coords), Fraction(0)) == expected
     edges = ring_edges(rings)
     f = np.array([[[float(x), float(y)] for x, y in tri] for tri in coords]).reshape(-1, 3, 2)
     boxes = np.stack([np.nextafter(f[:, :, 0].min(1), -np.inf), np.nextafter(f[:, :, 0].max(1), np.inf),
@@ -116,26 +122,20 @@ def check_large_crossing(rings, rule, areas):
             assert cover == (1 if rule_holds(w, rule) else 0), (p, w, cover)
 
 
-@pytest.fixture(scope="module")
-def crossing_areas():
-    return {}  # name -> exact area per winding number, computed once per module run
-
-
 CASES = [(name, rule) for name in NAMES for rule in HEAVY.get(name, RULES)]
 
 
 @pytest.mark.parametrize("name,rule", CASES)
-def test_fixture_under_rule(name, rule, crossing_areas):
+def test_fixture_under_rule(name, rule):
     rings = load(name)
     if name not in CROSSING:
         check_strict_region(rings, rule)
     elif sum(map(len, rings)) <= SMALL:
         t = triangulate(rings, fill_rule=rule)
         assert tiling_defect(rings, exact_coords(t), rule) is None
+        check_with_validator(rings, t, rule)
     else:
-        if name not in crossing_areas:
-            crossing_areas[name] = area_by_winding(rings)
-        check_large_crossing(rings, rule, crossing_areas[name])
+        check_large_crossing(rings, rule)
 
 
 TRANSFORMS = [lambda x, y: (x, y), lambda x, y: (-y, x), lambda x, y: (-x, -y),
@@ -154,5 +154,6 @@ def test_fixture_under_exact_transform(name, k):
         if name in CROSSING:
             t = triangulate(rings, fill_rule=rule)
             assert tiling_defect(rings, exact_coords(t), rule) is None, rule
+            check_with_validator(rings, t, rule)
         else:
             check_strict_region(rings, rule)

@@ -6,6 +6,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from earclip_exact.api import triangulate
+from earclip_exact.validate import validate
 
 from test_fillrule_oracle import RULES, cross, exact_coords, ring_edges, rule_holds, tiling_defect, winding
 
@@ -23,6 +24,7 @@ def check(rs, rule):
     t = triangulate(rs, fill_rule=rule)
     coords = exact_coords(t)
     assert tiling_defect(rs, coords, rule) is None
+    assert validate(rs, t.triangles, vertices=t.exact_vertices, fill_rule=rule).valid
     edges = ring_edges(rs)
     rng = random.Random(repr(rs))
     for _ in range(8):  # the winding number at sample points, against coverage
