@@ -335,11 +335,11 @@ class TieBreaker:
     One is made per call of ``refine``, so no state outlives the call.
     """
 
-    def __init__(self, points, apex, n):
+    def __init__(self, points, apex, n, frame=None):
         self._points = points
         self._apex = apex
         self._n = n
-        self._frame = None
+        self._frame = frame  # one of FRAMES; None: find_canonical_frame on the first tie
 
     def break_tie(self, pa, pb, pc, pd):
         """Sign of incircle(a, b, c, d) with every lift raised by eps**rank; the input sign was zero.

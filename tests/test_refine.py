@@ -324,8 +324,7 @@ def test_tie_rule_matches_explicit_perturbation():
     names = {(False, 1, 1): "identity", (True, 1, 1): "mirror_rot270"}
     circle = circle_lattice_ring(5, (1, 2))
     for frame, name in names.items():
-        ties = TieBreaker(circle, {}, len(circle))
-        ties._frame = frame
+        ties = TieBreaker(circle, {}, len(circle), frame)
         assert frame in FRAMES
         for quad in itertools.permutations(circle[:3] + circle[7:9], 4):
             if orient_exact(*quad[:3]) == 0:
