@@ -321,11 +321,14 @@ def perturbed_incircle(quad, frame):
 
 def test_tie_rule_matches_explicit_perturbation():
     from earclip_exact.refine import FRAMES, TieBreaker
-    names = {(False, 1, 1): "identity", (True, 1, 1): "mirror_rot270"}
+    # refine's frame (swap, sx, sy) is (x, y) -> (sx * x, sy * y), then swapped
+    names = {(False, 1, 1): "identity", (False, 1, -1): "mirror_rot180", (False, -1, 1): "mirror",
+             (False, -1, -1): "rot180", (True, 1, 1): "mirror_rot270", (True, 1, -1): "rot90",
+             (True, -1, 1): "rot270", (True, -1, -1): "mirror_rot90"}
+    assert sorted(names) == sorted(FRAMES)
     circle = circle_lattice_ring(5, (1, 2))
     for frame, name in names.items():
         ties = TieBreaker(circle, {}, len(circle), frame)
-        assert frame in FRAMES
         for quad in itertools.permutations(circle[:3] + circle[7:9], 4):
             if orient_exact(*quad[:3]) == 0:
                 continue
