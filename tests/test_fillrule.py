@@ -208,3 +208,15 @@ CROSSING_NEXT_TO_A_VERTEX = [
 def test_crossing_next_to_a_vertex(rule):
     t = triangulate(CROSSING_NEXT_TO_A_VERTEX, fill_rule=rule)
     assert tiling_defect(CROSSING_NEXT_TO_A_VERTEX, exact_coords(t), rule) is None
+
+
+def test_multipolygon_rings_without_roles():
+    # Two overlapping squares as a GeoJSON MultiPolygon, the second with a hole: union by hand
+    # 16 + 16 - 4 = 28, minus the hole's 1 (inside the second square only).
+    geojson = {"type": "MultiPolygon", "coordinates": [
+        [[[0, 0], [4, 0], [4, 4], [0, 4], [0, 0]]],
+        [[[2, 2], [6, 2], [6, 6], [2, 6], [2, 2]], [[4.5, 4.5], [4.5, 5.5], [5.5, 5.5], [5.5, 4.5]]]]}
+    rings = [ring for polygon in geojson["coordinates"] for ring in polygon]
+    t = triangulate_rings(geojson, fill_rule="nonzero")
+    assert area(t) == 27
+    assert tiling_defect(rings, exact_coords(t), "nonzero") is None
