@@ -29,6 +29,7 @@ from predicates import orient2d
 
 from .errors import InvalidPolygonError
 from .spatial import Grid
+from .sweep import SweepInconsistent, first_crossing
 
 _EPS = 2.0 ** -53
 
@@ -329,7 +330,22 @@ def cancel_pieces(pieces):
 
 
 def find_crossing(edges, points):
-    """Return a pair of indices of edges that cross properly, or None."""
+    """Return a pair of indices of edges that cross properly, or None (a sweep, near n log n)."""
+    if len(edges) < 2:
+        return None
+
+    def crosses(i, j):
+        (a, b), (c, d) = edges[i], edges[j]
+        return segments_cross(points[a], points[b], points[c], points[d])
+
+    try:
+        return first_crossing([(points[a], points[b]) for a, b in edges], crosses)
+    except SweepInconsistent:
+        return find_crossing_by_grid(edges, points)
+
+
+def find_crossing_by_grid(edges, points):
+    """Return a pair of indices of edges that cross properly, or None (candidate pairs by grid)."""
     if len(edges) < 2:
         return None
     grid = Grid(*_bounding_box(points), len(edges))
