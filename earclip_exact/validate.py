@@ -16,7 +16,8 @@ its interior, 0 outside). The validator checks
 
 1. every triangle is counter-clockwise with positive area (exact ``orient2d``);
 2. no two triangles have intersecting interiors (an exact separating-axis test on candidate pairs
-   from bounding boxes);
+   from bounding boxes; or, when 1 and 3 hold, the equivalent statement that w is 0 or 1, see
+   below);
 3. dT - B vanishes as a 1-chain: on every supporting line (an exact rational key), the signed
    multiplicities of all segments on it sum to zero on every elementary interval between the
    endpoints lying on that line. Segments with the same two endpoints are cancelled first, by
@@ -27,7 +28,11 @@ coverage count cov(p) equals w(p). By 2, cov is 0 or 1, hence w is 0 or 1: the i
 formed, and the triangles cover exactly {w = 1}, with disjoint interiors -- they tile the region.
 Conversely a tiling gives cov = 1 on {w = 1} and 0 elsewhere, i.e. cov = w off the segments, and
 two chains whose winding numbers agree everywhere are equal (the jump of the winding number
-across a segment is its multiplicity), so 3 holds. This is also why w must lie in {0, 1}: with
+across a segment is its multiplicity), so 3 holds. In the same situation (1 and 3), 2 is equivalent to w <= 1, a property of the rings alone; it is
+proven fastest by asking the coverage count (= w) just beside one piece of every chain of ring
+pieces (``prove_well_formed``), since a face where w > 1 lies beside some piece; when that does
+not apply (crossing rings, Fractions) the separating-axis test decides. This is also why w must
+lie in {0, 1}: with
 w = 2 somewhere (say two outer rings overlapping) no set of non-overlapping triangles has the
 boundary B, and reading the region as {w = 1} would silently drop the doubled part; such input
 is reported as ``ill_formed_input`` with an exact witness point on no edge and its winding number.
@@ -56,7 +61,7 @@ from .errors import InputError, TriangulationDefectError
 from .validate_chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
                              reduce_on_lines, triangle_edges)
 from .validate_geometry import (beside, boxes, centroid_point, coverage_at, filled_boundary, find_ill_formed,
-                                orient_rows,
+                                orient_rows, prove_well_formed,
                                 on_region_boundary, overlapping_pairs, points_inside_edges, ring_orientations, winding_at)
 from .validate_input import build_problem, with_points
 
@@ -323,7 +328,10 @@ class Validation:
         deviation = area_of_residual(residual, p.exact_point)
         ccw_tri = np.where((signs < 0)[:, None], tri[:, ::-1], tri)
         nondegenerate = np.flatnonzero(signs != 0)
-        overlaps = overlapping_pairs(p, ccw_tri[nondegenerate])
+        if not pieces and (signs > 0).all() and prove_well_formed(p, tri, self.boundary):
+            overlaps = np.zeros((0, 2), dtype=np.int64)  # coverage = w, and w is 0 or 1
+        else:
+            overlaps = overlapping_pairs(p, ccw_tri[nondegenerate])
         for i, j in nondegenerate[overlaps].tolist():
             self.defects.append(OverlapDefect("overlap", (min(i, j), max(i, j))))
         winding = []

@@ -103,6 +103,58 @@ def boxes(xy, *corner_ids):
     return xs.min(axis=0), xs.max(axis=0), ys.min(axis=0), ys.max(axis=0)
 
 
+class Grid:
+    """Boxes registered in the cells of a uniform grid (side: the median box size).
+
+    Cell numbers come from rounded arithmetic that is monotone in the coordinates, so a box and a
+    point (or two boxes) that meet always share a cell. Boxes spanning more than _MAX_CELLS cells
+    are kept apart in ``big``.
+    """
+
+    def __init__(self, box):
+        xmin, xmax, ymin, ymax = box
+        size = np.maximum(xmax - xmin, ymax - ymin)
+        side = float(np.percentile(size, 50)) if len(size) else 1.0
+        if not side > 0:
+            side = float(size.max(initial=0.0)) or 1.0
+        self.side = side
+        self.x0, self.y0 = float(xmin.min(initial=0.0)), float(ymin.min(initial=0.0))
+        self.cx0, cx1 = self.cell(xmin, self.x0), self.cell(xmax, self.x0)
+        self.cy0, cy1 = self.cell(ymin, self.y0), self.cell(ymax, self.y0)
+        self.cx_max, self.cy_max = int(cx1.max(initial=0)), int(cy1.max(initial=0))
+        nx, ny = cx1 - self.cx0 + 1, cy1 - self.cy0 + 1
+        cells = nx * ny
+        self.is_big = cells > _MAX_CELLS
+        self.big = np.flatnonzero(self.is_big)
+        small = np.flatnonzero(~self.is_big)
+        reps = cells[small]
+        owner = np.repeat(small, reps)
+        offset = np.arange(len(owner)) - np.repeat(np.cumsum(reps) - reps, reps)
+        width = nx[owner]
+        gx = self.cx0[owner] + offset % width
+        gy = self.cy0[owner] + offset // width
+        self.stride = self.cy_max + 2
+        key = gx * self.stride + gy
+        order = np.argsort(key, kind="stable")
+        self.key, self.owner = key[order], owner[order]
+
+    def cell(self, values, origin):
+        return np.floor((values - origin) / self.side).astype(np.int64)
+
+    def boxes_at(self, px, py):
+        """(point index, box index) for each small box whose cell holds the point (a superset of containment)."""
+        gx, gy = self.cell(px, self.x0), self.cell(py, self.y0)
+        valid = (gx >= 0) & (gx <= self.cx_max) & (gy >= 0) & (gy <= self.cy_max)
+        query = np.flatnonzero(valid)
+        qkey = gx[query] * self.stride + gy[query]
+        lo = np.searchsorted(self.key, qkey, side="left")
+        hi = np.searchsorted(self.key, qkey, side="right")
+        counts = hi - lo
+        rows = np.repeat(query, counts)
+        pos = np.repeat(lo, counts) + (np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts))
+        return rows, self.owner[pos]
+
+
 def box_pairs(box, strict):
     """Index pairs (i, j), i != j, whose boxes meet: in their interiors when `strict`, else as closed boxes.
 
@@ -115,27 +167,9 @@ def box_pairs(box, strict):
     n = len(xmin)
     if n < 2:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    size = np.maximum(xmax - xmin, ymax - ymin)
-    side = float(np.percentile(size, 50))
-    if not side > 0:
-        side = float(size.max()) or 1.0
-    x0, y0 = float(xmin.min()), float(ymin.min())
-    cx0, cx1 = np.floor((xmin - x0) / side), np.floor((xmax - x0) / side)
-    cy0, cy1 = np.floor((ymin - y0) / side), np.floor((ymax - y0) / side)
-    nx, ny = cx1 - cx0 + 1, cy1 - cy0 + 1
-    cells = nx * ny
-    big = cells > _MAX_CELLS
-    small = np.flatnonzero(~big)
-    reps = cells[small].astype(np.int64)
-    owner = np.repeat(small, reps)
-    offset = np.arange(len(owner)) - np.repeat(np.cumsum(reps) - reps, reps)
-    width = nx[owner].astype(np.int64)
-    gx = cx0[owner].astype(np.int64) + offset % width
-    gy = cy0[owner].astype(np.int64) + offset // width
-    stride = int(cy1.max()) + 2
-    key = gx * stride + gy
-    order = np.argsort(key, kind="stable")
-    key, owner = key[order], owner[order]
+    grid = Grid(box)
+    key, owner, stride, big = grid.key, grid.owner, grid.stride, grid.big
+    cx0, cy0 = grid.cx0, grid.cy0
     starts = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
     ends = np.r_[starts[1:], len(key)]
     group_end = np.repeat(ends, ends - starts)
@@ -143,13 +177,12 @@ def box_pairs(box, strict):
     first_pos = np.repeat(np.arange(len(key)), counts)
     second_pos = first_pos + 1 + (np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts))
     i, j = owner[first_pos], owner[second_pos]
-    gx0, gy0 = cx0.astype(np.int64), cy0.astype(np.int64)
-    here = np.maximum(gx0[i], gx0[j]) * stride + np.maximum(gy0[i], gy0[j]) == key[first_pos]
+    here = np.maximum(cx0[i], cx0[j]) * stride + np.maximum(cy0[i], cy0[j]) == key[first_pos]
     i, j = i[here], j[here]
     extra_i, extra_j = [], []
-    for b in np.flatnonzero(big).tolist():
+    for b in big.tolist():
         others = np.flatnonzero((xmin <= xmax[b]) & (xmin[b] <= xmax) & (ymin <= ymax[b]) & (ymin[b] <= ymax))
-        others = others[(others != b) & (~big[others] | (others > b))]
+        others = others[(others != b) & (~grid.is_big[others] | (others > b))]
         extra_i.append(np.full(len(others), b))
         extra_j.append(others)
     if extra_i:
@@ -462,3 +495,137 @@ def add_to_ray(rays, origin, toward, sign):
     dx, dy = toward[0] - origin[0], toward[1] - origin[1]
     key = ("v", dy > 0) if dx == 0 else ("s", dx > 0, dy / dx)
     rays[key] = rays.get(key, 0) + sign
+
+
+def prove_well_formed(problem, tri, edges):
+    """True when w is 0 or 1 everywhere, proven from the triangles; False when not, or not proven here.
+
+    Only for the case where the triangles are counter-clockwise, non-degenerate and their chain
+    equals the boundary, so that the coverage count equals w everywhere. Then w leaves {0, 1}
+    only on a face of the arrangement of the ring pieces, and every such face lies beside a
+    piece. The ring edges are split at the input vertices inside them (a proper crossing gives up:
+    False); pieces are merged by id, and w beside one piece of each chain of pieces (joined at
+    vertices of degree 2) is the number of triangles containing the point just after the piece's
+    start, on its left -- a point of the form a + e*(b - a) + e**2*rot90(b - a), for which "inside"
+    is decided by orient2d on input points alone, all rows at once. The rest is numpy.
+    """
+    if not problem.float_exact:
+        return False
+    u, v = edges
+    pieces = split_at_vertices(problem, u, v)
+    if pieces is None:
+        return False
+    p, q, mult = pieces
+    if len(p) == 0:
+        return True
+    if (mult > 1).any():
+        return False
+    starts = chain_starts(p, q, len(problem.xy))
+    cover = cover_just_after(problem, tri, p[starts], q[starts])
+    return bool(((cover == 0) | (cover == 1)).all() and ((cover - mult[starts] == 0) | (cover - mult[starts] == 1)).all())
+
+
+def lex_less(xy, i, j):
+    """Row-wise exact lexicographic (x, then y) comparison of points i and j: i < j."""
+    return (xy[i, 0] < xy[j, 0]) | ((xy[i, 0] == xy[j, 0]) & (xy[i, 1] < xy[j, 1]))
+
+
+def split_at_vertices(problem, u, v):
+    """Pieces (p, q, multiplicity > 0) of the directed edges split at vertices inside them, merged by id.
+
+    None when two edges cross properly (a crossing point is not an input vertex).
+    """
+    xy = problem.xy
+    n = len(xy)
+    if len(u) == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, empty
+    i, j = box_pairs(boxes(xy, u, v), strict=False)
+    a, b, c, d = u[i], v[i], u[j], v[j]
+    o1, o2 = orient_rows(problem, a, b, c), orient_rows(problem, a, b, d)
+    o3, o4 = orient_rows(problem, c, d, a), orient_rows(problem, c, d, b)
+    if ((o1 * o2 < 0) & (o3 * o4 < 0)).any():
+        return None
+    split_edge, split_point = [], []
+    for zero, point, edge, e_u, e_v in ((o1 == 0, c, i, a, b), (o2 == 0, d, i, a, b),
+                                         (o3 == 0, a, j, c, d), (o4 == 0, b, j, c, d)):
+        lo = np.where(lex_less(xy, e_u, e_v), e_u, e_v)
+        hi = np.where(lex_less(xy, e_u, e_v), e_v, e_u)
+        inside = zero & lex_less(xy, lo, point) & lex_less(xy, point, hi)
+        split_edge.append(edge[inside])
+        split_point.append(point[inside])
+    split_edge, split_point = np.concatenate(split_edge), np.concatenate(split_point)
+    tails, heads = [u], [v]
+    keep = np.ones(len(u), dtype=bool)
+    if len(split_edge):
+        order = np.lexsort((split_point, split_edge))
+        split_edge, split_point = split_edge[order], split_point[order]
+        fresh = np.r_[True, (split_edge[1:] != split_edge[:-1]) | (split_point[1:] != split_point[:-1])]
+        split_edge, split_point = split_edge[fresh], split_point[fresh]
+        for e in np.unique(split_edge).tolist():
+            inner = split_point[split_edge == e]
+            forward = bool(lex_less(xy, np.array([u[e]]), np.array([v[e]]))[0])
+            sign = 1.0 if forward else -1.0
+            inner = inner[np.lexsort((sign * xy[inner, 1], sign * xy[inner, 0]))]
+            path = np.r_[u[e], inner, v[e]]
+            tails.append(path[:-1])
+            heads.append(path[1:])
+            keep[e] = False
+        tails[0], heads[0] = u[keep], v[keep]
+    t, h = np.concatenate(tails), np.concatenate(heads)
+    lo, hi = np.minimum(t, h), np.maximum(t, h)
+    key, inverse = np.unique(lo * n + hi, return_inverse=True)
+    total = np.bincount(inverse, weights=np.where(t < h, 1, -1), minlength=len(key)).astype(np.int64)
+    nonzero = total != 0
+    key, total = key[nonzero], total[nonzero]
+    lo, hi = key // n, key % n
+    p = np.where(total > 0, lo, hi)
+    q = np.where(total > 0, hi, lo)
+    return p, q, np.abs(total)
+
+
+def chain_starts(p, q, n):
+    """One piece of each chain of pieces p -> q joined at vertices of degree 2 (numpy pointer jumping)."""
+    degree = np.bincount(p, minlength=n) + np.bincount(q, minlength=n)
+    out_of = np.full(n, -1, dtype=np.int64)
+    out_of[p] = np.arange(len(p))
+    nxt = np.where(degree[q] == 2, out_of[q], -1)
+    starts = np.flatnonzero(degree[p] != 2)  # chains that begin at a special vertex
+    ended = nxt < 0
+    label = np.arange(len(p))
+    hop = np.where(ended, np.arange(len(p)), nxt)
+    for _ in range(max(1, int(len(p)).bit_length())):
+        ended = ended | ended[hop]
+        label = np.minimum(label, label[hop])
+        hop = hop[hop]
+    loops = np.unique(label[~ended])  # closed chains through degree-2 vertices only
+    return np.concatenate([starts, loops])
+
+
+def cover_just_after(problem, tri, a, b):
+    """For each directed piece a -> b (input points): how many triangles contain a + e*(b-a) + e**2*rot90(b-a)."""
+    xy = problem.xy
+    box = boxes(xy, tri[:, 0], tri[:, 1], tri[:, 2])
+    xmin, xmax, ymin, ymax = box
+    grid = Grid(box)
+    px, py = xy[a, 0], xy[a, 1]
+    rows, cols = grid.boxes_at(px, py)
+    for t in grid.big.tolist():
+        hit = np.flatnonzero((xmin[t] <= px) & (px <= xmax[t]) & (ymin[t] <= py) & (py <= ymax[t]))
+        rows, cols = np.r_[rows, hit], np.r_[cols, np.full(len(hit), t)]
+    held = (xmin[cols] <= px[rows]) & (px[rows] <= xmax[cols]) & (ymin[cols] <= py[rows]) & (py[rows] <= ymax[cols])
+    rows, cols = rows[held], cols[held]
+    inside = np.ones(len(rows), dtype=bool)
+    qa, qb = a[rows], b[rows]
+    for k in range(3):
+        ti, tj = tri[cols, k], tri[cols, (k + 1) % 3]
+        side = np.zeros(len(rows), dtype=np.int64)
+        ask = np.flatnonzero((ti != qa) & (tj != qa))  # a corner of the edge: on its line
+        side[ask] = orient_rows(problem, ti[ask], tj[ask], qa[ask])
+        tie = np.flatnonzero(side == 0)
+        ask = tie[(ti[tie] != qb[tie]) & (tj[tie] != qb[tie])]
+        side[ask] = orient_rows(problem, ti[ask], tj[ask], qb[ask])
+        tie = tie[side[tie] == 0]  # edge collinear with the piece: same direction means left
+        side[tie] = np.where(lex_less(xy, ti[tie], tj[tie]) == lex_less(xy, qa[tie], qb[tie]), 1, -1)
+        inside &= side > 0
+    return np.bincount(rows[inside], minlength=len(a))

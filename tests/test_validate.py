@@ -174,6 +174,20 @@ def test_interior_t_junction_between_triangles():
     assert sorted((t.vertex, t.triangle) for t in report.t_junctions) == [(4, 0), (4, 1)]
 
 
+def test_ring_winding_twice_through_a_touching_vertex_is_caught():
+    # a ring that runs round the square, then round a smaller square inside it from the shared
+    # corner (0, 0): w = 2 inside the small one. Triangulating both loops gives matching edges, all
+    # counter-clockwise, so only the overlap (or w = 2) can refute it.
+    ring = [[0, 0], [4, 0], [4, 4], [0, 4], [0, 0], [2, 1], [2, 2], [1, 2]]
+    report = validate([ring], [[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]])
+    assert not report.valid and report.area_deviation == 0
+    assert {d.kind for d in report.defects} == {"overlap", "ill_formed_input"}
+    [defect] = report.winding_defects
+    assert defect.winding == 2 == winding_number([ring], defect.witness)
+    twice = [[0, 0], [4, 0], [4, 4], [0, 4]] * 2
+    assert not validate([twice], [[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]]).valid
+
+
 def test_triangle_outside_the_region():
     report = validate(SQUARE, [[[0, 0], [2, 0], [2, 2]], [[0, 0], [2, 2], [0, 2]], [[3, 0], [4, 0], [4, 1]]])
     assert [d.triangle for d in report.defects if d.kind == "outside_region"] == [2]
