@@ -13,7 +13,7 @@ from .result import Triangulation
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 
-def triangulate(rings, *, fill_rule=None, refine=False):
+def triangulate(rings, *, fill_rule=None, refine=False, points=None):
     """Triangulate a polygon with holes exactly.
 
     Parameters
@@ -30,7 +30,11 @@ def triangulate(rings, *, fill_rule=None, refine=False):
         set of points whose winding number satisfies the rule (see ``triangulate_rings``).
     refine : bool
         When True, flip the interior edges to the constrained Delaunay triangulation (see
-        ``earclip_exact.refine``).
+        ``earclip_exact.refine``); cocircular ties are broken canonically.
+    points : sequence of (x, y), optional
+        Extra vertices strictly inside the region (earcut's single-point holes, Steiner points),
+        inserted after the input vertices; the result is then the constrained Delaunay
+        triangulation with them. A point on the boundary or outside raises InputError.
 
     Returns
     -------
@@ -64,7 +68,14 @@ def triangulate(rings, *, fill_rule=None, refine=False):
     else:
         from .fillrule import build_fill_boundary
         boundary = build_fill_boundary(polygon, fill_rule)
-    return _finish(polygon, boundary, refine)
+    result = _finish(polygon, boundary)
+    if points is not None and len(points):
+        from .refine import insert_points
+        return insert_points(result, points)  # inserting ends with a full pass of flips
+    if refine:
+        from .refine import refine as refine_triangulation
+        result = refine_triangulation(result)
+    return result
 
 
 def triangulate_rings(rings, fill_rule="nonzero", *, refine=False):
@@ -93,7 +104,7 @@ def _check_options(fill_rule, refine):
         raise InputError(f"refine must be True or False, got {refine!r}")
 
 
-def _finish(polygon, boundary, refine):
+def _finish(polygon, boundary):
     linked, starts = bridge_holes(boundary)
     rep = boundary.representative
     triangles = []
@@ -103,11 +114,7 @@ def _finish(polygon, boundary, refine):
     points = list(zip(polygon.xs, polygon.ys)) + list(boundary.new_points)
     vertices = np.array([(float(x), float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
     array = np.array(triangles, dtype=np.int64).reshape(-1, 3)
-    result = Triangulation(vertices, array, points, len(polygon.xs))
-    if refine:
-        from .refine import refine as refine_triangulation
-        result = refine_triangulation(result)
-    return result
+    return Triangulation(vertices, array, points, len(polygon.xs))
 
 
 def _flat_rings(vertices, holes, dim):

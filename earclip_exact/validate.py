@@ -433,10 +433,13 @@ class Validation:
     def find_t_junctions(self, tri_u, tri_v, survived):
         p = self.problem
         found = set()
-        # input vertices no triangle uses, lying inside any triangle edge
+        # input vertices no triangle uses, on the region's boundary, lying inside a triangle edge.
+        # An unused vertex off the boundary (a spike tip, a point of a zero-area ring) is not a
+        # vertex of the mesh: an edge passing through it joins no two triangles wrongly.
         used = np.zeros(len(p.xy), dtype=bool)
         used[p.triangles.reshape(-1)] = True
         unused = np.flatnonzero(p.is_input & ~used)
+        unused = np.array(on_region_boundary(p, unused, self.boundary), dtype=np.int64)
         for v, e in points_inside_edges(p, unused, tri_u, tri_v):
             found.add((v, e))
         # used input vertices inside a triangle edge: such an edge survives id cancellation
