@@ -28,7 +28,24 @@ def build_parser():
     rep.add_argument("--target", default=None, help="replay against this target instead of the recorded one")
     add_caps(rep)
     rep.set_defaults(handler=replay_command)
+    guided = sub.add_parser("atheris", help="coverage-guided fuzzing in-process with atheris (optional)")
+    guided.add_argument("--target", default="earclip_exact")
+    guided.add_argument("--family", action="append", choices=ALL_FAMILIES, dest="families")
+    guided.add_argument("--seconds", type=float, default=60.0)
+    guided.add_argument("--seed", type=int, default=0)
+    guided.add_argument("--out", default=None)
+    guided.set_defaults(handler=atheris_command)
     return parser
+
+
+def atheris_command(args):
+    import importlib.util
+    if importlib.util.find_spec("atheris") is None:
+        print("atheris is not installed (pip install atheris); use `run` instead", file=sys.stderr)
+        return 2
+    from .guided import run_atheris
+    run_atheris(args.target, args.families, args.seconds, args.seed, args.out)
+    return 0
 
 
 def add_caps(parser):

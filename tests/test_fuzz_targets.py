@@ -75,3 +75,13 @@ def test_run_saves_shrunk_failures_and_replay_reproduces_them(tmp_path, capsys):
     assert main(["replay", str(out)]) == 0  # failing peers' cases do not fail the replay
     assert "FAIL selftest_wrong" in capsys.readouterr().out
     assert main(["replay", str(out), "--target", "earclip_exact"]) == 0
+
+
+def test_atheris_mode_runs_when_installed(tmp_path):
+    pytest.importorskip("atheris")
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, "-m", "fuzz", "atheris", "--family", "simple", "--seconds", "2",
+                           "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "DONE" in done.stderr and not list(tmp_path.glob("*.json"))
