@@ -28,12 +28,14 @@ coverage count cov(p) equals w(p). By 2, cov is 0 or 1, hence w is 0 or 1: the i
 formed, and the triangles cover exactly {w = 1}, with disjoint interiors -- they tile the region.
 Conversely a tiling gives cov = 1 on {w = 1} and 0 elsewhere, i.e. cov = w off the segments, and
 two chains whose winding numbers agree everywhere are equal (the jump of the winding number
-across a segment is its multiplicity), so 3 holds. In the same situation (1 and 3), 2 is equivalent to w <= 1, a property of the rings alone; it is
+across a segment is its multiplicity), so 3 holds.
+
+In the same situation (1 and 3), 2 is equivalent to w <= 1, a property of the rings alone. It is
 proven fastest by asking the coverage count (= w) just beside one piece of every chain of ring
 pieces (``prove_well_formed``), since a face where w > 1 lies beside some piece; when that does
-not apply (crossing rings, Fractions) the separating-axis test decides. This is also why w must
-lie in {0, 1}: with
-w = 2 somewhere (say two outer rings overlapping) no set of non-overlapping triangles has the
+not apply (crossing rings, Fractions) the separating-axis test decides.
+
+This is also why w must lie in {0, 1}: with w = 2 somewhere (say two outer rings overlapping) no set of non-overlapping triangles has the
 boundary B, and reading the region as {w = 1} would silently drop the doubled part; such input
 is reported as ``ill_formed_input`` with an exact witness point on no edge and its winding number.
 

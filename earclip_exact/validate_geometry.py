@@ -475,26 +475,33 @@ def on_region_boundary(problem, vertex_ids, edges):
     found = []
     for p in vertex_ids.tolist():
         lo, hi = np.searchsorted(sorted_ends, [p, p + 1])
-        rays = {}
-        here = problem.exact_point(p)
+        rays = []  # [(point toward, summed sign)], one entry per distinct ray from p
+        here = problem.scalar_point(p)
         for k in order[lo:hi].tolist():
             e = k % len(u)
             other, sign = (v[e], 1) if k < len(u) else (u[e], -1)
-            add_to_ray(rays, here, problem.exact_point(int(other)), sign)
+            add_to_ray(rays, here, problem.scalar_point(int(other)), sign)
         for e in through.get(p, []):
-            a, b = problem.exact_point(int(u[e])), problem.exact_point(int(v[e]))
-            add_to_ray(rays, here, b, 1)
-            add_to_ray(rays, here, a, -1)
-        if any(rays.values()):
+            add_to_ray(rays, here, problem.scalar_point(int(v[e])), 1)
+            add_to_ray(rays, here, problem.scalar_point(int(u[e])), -1)
+        if any(total for _, total in rays):
             found.append(p)
     return found
 
 
 def add_to_ray(rays, origin, toward, sign):
-    """Add `sign` to the ray from origin through toward, keyed by its exact direction."""
-    dx, dy = toward[0] - origin[0], toward[1] - origin[1]
-    key = ("v", dy > 0) if dx == 0 else ("s", dx > 0, dy / dx)
-    rays[key] = rays.get(key, 0) + sign
+    """Add `sign` to the ray from origin through toward (same ray: collinear, same quadrant; exact)."""
+    for k, (point, total) in enumerate(rays):
+        if orient2d(origin, point, toward) == 0 and same_side(origin, point, toward):
+            rays[k] = (point, total + sign)
+            return
+    rays.append((toward, sign))
+
+
+def same_side(o, p, q):
+    """For p, q on a line through o (both != o): True when they lie on the same ray from o."""
+    return ((p[0] > o[0]) - (p[0] < o[0]) == (q[0] > o[0]) - (q[0] < o[0])
+            and (p[1] > o[1]) - (p[1] < o[1]) == (q[1] > o[1]) - (q[1] < o[1]))
 
 
 def prove_well_formed(problem, tri, edges):

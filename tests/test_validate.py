@@ -169,9 +169,13 @@ def test_interior_t_junction_between_triangles():
     # (0,0),(2,0),(1,1) | (2,0),(2,2),(1,1) | (0,0),(1,1),(0,2): a fan, conforming
     assert validate(rings, [[0, 1, 3], [1, 2, 3], [0, 3, 4]]).conforming
     square = [[[0, 0], [2, 0], [2, 2], [0, 2]], [[1, 1], [1, 1], [1, 1]]]  # a zero-area hole at the centre
+    # unused and off the region's boundary: the diagonal through it is no T-junction
     report = validate(square, [[0, 1, 2], [0, 2, 3]])
+    assert report.valid and report.conforming and report.t_junctions == []
+    # used by the triangles on one side of the diagonal, inside the long edge on the other side
+    report = validate(square, [[0, 1, 4], [1, 2, 4], [0, 2, 3]])
     assert report.valid and not report.conforming
-    assert sorted((t.vertex, t.triangle) for t in report.t_junctions) == [(4, 0), (4, 1)]
+    assert [(t.vertex, t.triangle, t.edge) for t in report.t_junctions] == [(4, 2, 0)]
 
 
 def test_ring_winding_twice_through_a_touching_vertex_is_caught():
