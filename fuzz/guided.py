@@ -37,8 +37,15 @@ class InProcessTarget:
 
 def run_atheris(target_name, families=None, seconds=60, seed=0, out_dir=None, per_kind=3):
     """Run libFuzzer over hypothesis-built cases for ``seconds``; exits the process at the end."""
+    import importlib
+
     import atheris
     from hypothesis import HealthCheck, given, settings
+    packages = ["earclip_exact", "predicates"] + ([target_name.split(":")[0].split(".")[0]] if ":" in target_name else [])
+    with atheris.instrument_imports(include=packages):  # coverage of the code under test only
+        for module in ("earclip_exact.api", "earclip_exact.validate") + tuple(
+                [target_name.split(":")[0]] if ":" in target_name else []):
+            importlib.import_module(module)
 
     from .strategies import cases, check_families
     families = check_families(families)
@@ -60,7 +67,6 @@ def run_atheris(target_name, families=None, seconds=60, seed=0, out_dir=None, pe
             saved[primary_kind(kinds)] = saved.get(primary_kind(kinds), 0) + 1
             print(f"\nsaved {path}", file=sys.stderr)
 
-    atheris.instrument_all()
     atheris.Setup([sys.argv[0], f"-max_total_time={int(seconds)}", f"-seed={seed}", "-rss_limit_mb=4096",
                    "-max_len=4096", "-len_control=20"],
                   one_case.hypothesis.fuzz_one_input)
