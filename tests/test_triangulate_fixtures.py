@@ -27,12 +27,6 @@ def load(name):
     return json.loads((DATA / f"{name}.json").read_text())
 
 
-def used_somewhere(result, vertex):
-    """True when the point of input vertex `vertex` is a corner of some triangle."""
-    point = tuple(result.vertices[vertex])
-    return any(tuple(result.vertices[i]) == point for i in set(result.triangles.reshape(-1).tolist()))
-
-
 def check_one(rings, name):
     try:
         result = triangulate(rings)
@@ -45,7 +39,7 @@ def check_one(rings, name):
     assert name not in REJECTED, f"{name} should be rejected"
     report = validate(rings, result.triangles)
     assert report.valid, (name, report.defects[:3])
-    assert report.conforming or all(not used_somewhere(result, t.vertex) for t in report.t_junctions), (name, report.t_junctions[:3])
+    assert report.conforming, (name, report.t_junctions[:3], report.boundary_corners_missing[:3])
     assert not report.steiner_points
     assert (result.vertices[:sum(map(len, rings))] == [p for r in rings for p in r]).all()
 

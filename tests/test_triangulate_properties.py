@@ -29,8 +29,7 @@ def check(rings):
     report = validate(rings, result.triangles)
     assert report.valid, report.defects[:3]
     assert not report.steiner_points
-    corners = {tuple(result.vertices[i]) for i in result.triangles.reshape(-1).tolist()}
-    assert all(tuple(result.vertices[t.vertex]) not in corners for t in report.t_junctions)
+    assert report.conforming, (report.t_junctions[:3], report.boundary_corners_missing[:3])
     assert triangles_area2(result.points, result.triangles.tolist()) == region_area2(rings)
     return result
 
