@@ -415,11 +415,20 @@ def filled_boundary(problem, edges, rule):
 
 
 def witness_beside(problem, edges, p, q, side):
-    """An exact point on no edge, beside the midpoint of piece pq on the given side, with the same w."""
+    """An exact point on no edge, beside the midpoint of piece pq on the given side, with the same w.
+
+    It lies on the segment from the midpoint m to m + n (n: the piece's normal on that side), half
+    way to the first edge met there; only edges whose box meets that segment's box are asked.
+    """
     m, n, _ = beside(p, q, side)
-    best = None
+    end = (m[0] + n[0], m[1] + n[1])
     u, v = edges
-    for a_id, b_id in zip(u.tolist(), v.tolist()):
+    xmin, xmax, ymin, ymax = boxes(problem.xy, u, v)
+    lo_x, hi_x = sorted((float(m[0]), float(end[0])))
+    lo_y, hi_y = sorted((float(m[1]), float(end[1])))
+    near = np.flatnonzero((xmin <= hi_x) & (lo_x <= xmax) & (ymin <= hi_y) & (lo_y <= ymax))
+    best = Fraction(1)
+    for a_id, b_id in zip(u[near].tolist(), v[near].tolist()):
         a, b = problem.exact_point(a_id), problem.exact_point(b_id)
         e = (b[0] - a[0], b[1] - a[1])
         denom = cross(n, e)
@@ -428,9 +437,9 @@ def witness_beside(problem, edges, p, q, side):
         am = (a[0] - m[0], a[1] - m[1])
         t = cross(am, e) / denom
         s = cross(am, n) / denom
-        if t > 0 and 0 <= s <= 1 and (best is None or t < best):
+        if 0 < t < best and 0 <= s <= 1:
             best = t
-    step = best / 2 if best is not None else Fraction(1)
+    step = best / 2
     return m[0] + step * n[0], m[1] + step * n[1]
 
 
