@@ -71,11 +71,12 @@ def counter_clockwise(corners):
     return corners[::-1] if cross(a, b, c) < 0 else corners
 
 
-def hole_point(ring):
-    """Return a float point strictly inside a ring, proved with exact arithmetic, or None.
+def hole_points(ring):
+    """Return float points strictly inside a ring, one per triangle of it, proved exactly.
 
-    Triangulates the ring alone with earclip_exact and takes a rounded centroid of one of its
-    triangles that is still strictly inside that triangle (checked with Fractions).
+    Triangulates the ring alone with earclip_exact and takes the rounded centroid of each of its
+    triangles that is still strictly inside that triangle (checked with Fractions). One point per
+    triangle, not per ring, so that every lobe of a ring that touches itself gets a seed.
     """
     from fractions import Fraction
 
@@ -83,15 +84,16 @@ def hole_point(ring):
     try:
         t = triangulate([ring])
     except Exception:
-        return None
+        return []
     pts = [(Fraction(x), Fraction(y)) for x, y in t.points]
+    seeds = []
     for a, b, c in t.triangles.tolist():
         cx = float((pts[a][0] + pts[b][0] + pts[c][0]) / 3)
         cy = float((pts[a][1] + pts[b][1] + pts[c][1]) / 3)
         q = (Fraction(cx), Fraction(cy))
         if all(cross(pts[u], pts[v], q) > 0 for u, v in ((a, b), (b, c), (c, a))):
-            return [cx, cy]
-    return None
+            seeds.append([cx, cy])
+    return seeds
 
 
 def cross(a, b, c):
@@ -107,7 +109,7 @@ def run_triangle(rings):
         segments.extend([start + k, start + (k + 1) % n] for k in range(n))
         start += n
     data = {"vertices": vertices, "segments": np.array(segments, dtype=np.int32).reshape(-1, 2)}
-    holes = [p for p in (hole_point(r) for r in rings[1:]) if p is not None]
+    holes = [p for ring in rings[1:] for p in hole_points(ring)]
     if holes:
         data["holes"] = np.array(holes, dtype=np.float64)
     out = triangle.triangulate(data, "p")
