@@ -43,12 +43,15 @@ def crossing_point(a, b, c, d):
     >>> crossing_point((0, 0), (2, 2), (0, 2), (2, 0))
     (Fraction(1, 1), Fraction(1, 1))
     """
-    ax, ay = Fraction(a[0]), Fraction(a[1])
-    rx, ry = Fraction(b[0]) - ax, Fraction(b[1]) - ay
-    cx, cy = Fraction(c[0]), Fraction(c[1])
-    sx, sy = Fraction(d[0]) - cx, Fraction(d[1]) - cy
-    t = ((cx - ax) * sy - (cy - ay) * sx) / (rx * sy - ry * sx)
-    return ax + t * rx, ay + t * ry
+    coordinates = [Fraction(v) for v in (a[0], a[1], b[0], b[1], c[0], c[1], d[0], d[1])]
+    scale = math.lcm(*(v.denominator for v in coordinates))  # integers in units of 1/scale
+    ax, ay, bx, by, cx, cy, dx, dy = (v.numerator * (scale // v.denominator) for v in coordinates)
+    rx, ry = bx - ax, by - ay
+    sx, sy = dx - cx, dy - cy
+    denominator = rx * sy - ry * sx
+    t = (cx - ax) * sy - (cy - ay) * sx  # the parameter along ab is t / denominator
+    return (Fraction(ax * denominator + t * rx, denominator * scale),
+            Fraction(ay * denominator + t * ry, denominator * scale))
 
 
 class _Splitter:
@@ -129,11 +132,22 @@ def _edge_boxes(points, edges):
     return boxes
 
 
-def _half_float(value):
+def approximate(value):
+    """Nearest float64 of an exact number, +-inf beyond the float range (still monotone)."""
+    if type(value) is float:
+        return value
     try:
-        return 0.5 * (value if type(value) is float else float(value))
+        return float(value)
     except OverflowError:
         return math.inf if value > 0 else -math.inf
+
+
+def _lexicographic_key(p):
+    """Sort key for exact (x, y) order: float approximations decide first (rounding is
+    monotone), the exact numbers only on ties (a Fraction against a float is slow to compare)."""
+    x, y = p
+    return (x if type(x) is float else approximate(x), x,
+            y if type(y) is float else approximate(y), y)
 
 
 def _cell_count(boxes):
@@ -146,7 +160,7 @@ def _cell_count(boxes):
     """
     n = len(boxes)
     # Halved float approximations (no overflow in the differences): the grid is a filter only.
-    box = np.array([[_half_float(v) for v in b] for b in boxes], dtype=np.float64)
+    box = np.array([[0.5 * approximate(v) for v in b] for b in boxes], dtype=np.float64)
     with np.errstate(all="ignore"):  # an infinite mean only means: keep n cells
         width = float(box[:, 2].max() - box[:, 0].min())
         height = float(box[:, 3].max() - box[:, 1].min())
@@ -161,8 +175,13 @@ def _cell_count(boxes):
 
 
 def _meet_candidates(splitter, boxes, grid):
-    """Test every pair of edges whose boxes meet, once each, in the cell of the overlap's corner."""
+    """Test every pair of edges whose boxes meet, once each, in the cell of the overlap's corner.
+
+    The corner's cell is (max of first columns, max of first rows): cells are monotone in the
+    coordinates, so the cell of a maximum is the maximum of the cells.
+    """
     side = grid.side
+    first = [(grid.column(x0), grid.row(y0)) for x0, y0, _, _ in boxes]
     for cell, bucket in grid.cells.items():
         count = len(bucket)
         if count < 2:
@@ -170,15 +189,15 @@ def _meet_candidates(splitter, boxes, grid):
         for s in range(count):
             i = bucket[s]
             x0, y0, x1, y1 = boxes[i]
+            ci, ri = first[i]
             for t in range(s + 1, count):
                 j = bucket[t]
+                cj, rj = first[j]
+                if (ci if ci > cj else cj) * side + (ri if ri > rj else rj) != cell:
+                    continue  # this pair is tested in another cell
                 u0, v0, u1, v1 = boxes[j]
                 if u0 > x1 or x0 > u1 or v0 > y1 or y0 > v1:
                     continue
-                corner_x = x0 if x0 > u0 else u0
-                corner_y = y0 if y0 > v0 else v0
-                if grid.column(corner_x) * side + grid.row(corner_y) != cell:
-                    continue  # this pair is tested in another cell
                 splitter.meet(i, j)
 
 
@@ -222,7 +241,8 @@ def split_edges(points, edges):
         if not inside:
             pieces.append((a, b))
             continue
-        chain = sorted(set(inside), key=points.__getitem__, reverse=points[a] > points[b])
+        chain = sorted(set(inside), key=lambda p: _lexicographic_key(points[p]),
+                       reverse=points[a] > points[b])
         chain = [a] + chain + [b]
         pieces.extend(zip(chain, chain[1:]))
     return pieces, splitter.crossings

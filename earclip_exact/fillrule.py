@@ -31,12 +31,11 @@ line), and change the area by a few ulps. ``check_rounded`` decides exactly whet
 mesh is still valid.
 """
 import functools
-import math
 from fractions import Fraction
 
 from predicates import orient2d
 
-from .arrangement import split_edges
+from .arrangement import approximate, split_edges
 from .boundary import Boundary, _edge_grid, cancel_pieces, trace_loops, winding_left_of
 from .errors import InputError
 from .spatial import Grid
@@ -95,19 +94,9 @@ def read_rings_as_given(polygon):
     return points, representative, edges
 
 
-def _approximate(value):
-    """Nearest float64 of an exact number, +-inf beyond the float range (still monotone)."""
-    if type(value) is float:
-        return value
-    try:
-        return float(value)
-    except OverflowError:
-        return math.inf if value > 0 else -math.inf
-
-
 def approximations(points):
     """Float approximations of the points: rounding is monotone, so a < b when float(a) < float(b)."""
-    return [(_approximate(x), _approximate(y)) for x, y in points]
+    return [(approximate(x), approximate(y)) for x, y in points]
 
 
 def _in_lower_half(c, q, fc, fq):
