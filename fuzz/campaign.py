@@ -272,3 +272,20 @@ def replay(path, target_name=None, timeout=10.0, memory_mb=2048):
         for target in targets.values():
             target.close()
     return results
+
+
+def summarize_corpus(root):
+    """Return ``(target, {kind: saved cases}, [file names])`` for each target directory of a corpus root."""
+    rows = []
+    for name in sorted(os.listdir(root)):
+        directory = os.path.join(root, name)
+        if not os.path.isdir(directory):
+            continue
+        kinds, files = {}, []
+        for path in corpus_files(directory):
+            meta = read_meta(path)
+            kind = meta.get("primary", "unknown")
+            kinds[kind] = kinds.get(kind, 0) + 1
+            files.append(os.path.basename(path))
+        rows.append((name, kinds, files))
+    return rows

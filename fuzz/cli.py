@@ -28,6 +28,9 @@ def build_parser():
     rep.add_argument("--target", default=None, help="replay against this target instead of the recorded one")
     add_caps(rep)
     rep.set_defaults(handler=replay_command)
+    table = sub.add_parser("summary", help="print a markdown table of a corpus root (fuzz/corpus by default)")
+    table.add_argument("path", nargs="?", default=None)
+    table.set_defaults(handler=summary_command)
     guided = sub.add_parser("atheris", help="coverage-guided fuzzing in-process with atheris (optional)")
     guided.add_argument("--target", default="earclip_exact")
     guided.add_argument("--family", action="append", choices=ALL_FAMILIES, dest="families")
@@ -45,6 +48,19 @@ def atheris_command(args):
         return 2
     from .guided import run_atheris
     run_atheris(args.target, args.families, args.seconds, args.seed, args.out)
+    return 0
+
+
+def summary_command(args):
+    import os
+
+    from .campaign import summarize_corpus
+    root = args.path or os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus")
+    print("| target | defect kinds (saved examples) | examples |")
+    print("|---|---|---|")
+    for target, kinds, files in summarize_corpus(root):
+        shown = ", ".join(f"{k} ({n})" for k, n in sorted(kinds.items()))
+        print(f"| {target} | {shown or 'none'} | {', '.join(files[:4])} |")
     return 0
 
 

@@ -75,6 +75,9 @@ def test_run_saves_shrunk_failures_and_replay_reproduces_them(tmp_path, capsys):
     assert main(["replay", str(out)]) == 0  # failing peers' cases do not fail the replay
     assert "FAIL selftest_wrong" in capsys.readouterr().out
     assert main(["replay", str(out), "--target", "earclip_exact"]) == 0
+    capsys.readouterr()
+    assert main(["summary", str(tmp_path)]) == 0
+    assert "| wrong |" in capsys.readouterr().out
 
 
 def test_atheris_mode_runs_when_installed(tmp_path):
