@@ -124,6 +124,20 @@ class _Splitter:
             self.mark(j, p)
 
 
+def edge_grid(points, edges, sized_to_edges=True):
+    """A grid holding each edge's index in the cells its bounding box touches; and the boxes.
+
+    With ``sized_to_edges`` the cells are about the size of an edge (``_cell_count``), else
+    there are about as many cells as edges (what ``boundary.winding_left_of`` scans by rows).
+    """
+    boxes = _edge_boxes(points, edges)
+    cells = _cell_count(boxes) if sized_to_edges else len(edges)
+    grid = Grid(*_bounding_box(points), cells)
+    for k, box in enumerate(boxes):
+        grid.add_box(k, *box)
+    return grid, boxes
+
+
 def _edge_boxes(points, edges):
     boxes = []
     for a, b in edges:
@@ -229,10 +243,7 @@ def split_edges(points, edges):
     """
     if not edges:
         return [], 0
-    boxes = _edge_boxes(points, edges)
-    grid = Grid(*_bounding_box(points), _cell_count(boxes))
-    for k, box in enumerate(boxes):
-        grid.add_box(k, *box)
+    grid, boxes = edge_grid(points, edges)
     splitter = _Splitter(points, edges)
     _meet_candidates(splitter, boxes, grid)
     pieces = []

@@ -35,8 +35,8 @@ from fractions import Fraction
 
 from predicates import orient2d
 
-from .arrangement import approximate, split_edges
-from .boundary import Boundary, _edge_grid, cancel_pieces, trace_loops, winding_left_of
+from .arrangement import approximate, edge_grid, split_edges
+from .boundary import Boundary, cancel_pieces, trace_loops, winding_left_of
 from .errors import InputError
 from .spatial import Grid
 
@@ -215,7 +215,7 @@ def left_windings(net, points):
             w0 = 0  # the first component's smallest vertex: nothing lies left of it
         else:
             if grid is None:
-                grid = _edge_grid(expanded, points)
+                grid, _ = edge_grid(points, expanded, sized_to_edges=False)
             w0 = winding_left_of(v0, expanded, points, grid)
         _assign_sectors(v0, star, start, w0, left, points)
         visited.add(v0)
