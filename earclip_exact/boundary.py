@@ -133,22 +133,6 @@ def segments_cross(a, b, c, d):
 
 # ---------------------------------------------------------------------------- winding numbers
 
-def winding_number(p, edges, points):
-    """Exact winding number at p of directed edges (pairs of point ids); p must lie on no edge."""
-    px, py = p
-    w = 0
-    for a, b in edges:
-        ax, ay = points[a]
-        bx, by = points[b]
-        if ay <= py < by:  # upward across the horizontal line through p
-            if orient2d(points[a], points[b], p) < 0:
-                w -= 1  # p right of the edge: the edge lies left of p
-        elif by <= py < ay:  # downward
-            if orient2d(points[a], points[b], p) > 0:
-                w += 1
-    return w
-
-
 def _ray_hit(base, d, a, b):
     """Smallest s > 0 with base + s d on the closed segment ab, or None (all exact Fractions)."""
     bx, by = base
@@ -176,28 +160,36 @@ def find_witness(bases, edges, points):
 
     Around each base point, one probe goes into each sector between the edges through it, at
     half the distance to the nearest other edge along the probe, so the probe lands in the face
-    that the sector opens into. Returns (point, winding) or None.
+    that the sector opens into; its winding number is then counted exactly. Returns
+    (point, winding) or None.
     """
-    exact_points = [(Fraction(x), Fraction(y)) for x, y in points]
+    grid = _edge_grid(edges, points)
     for base in bases:
         base = (Fraction(base[0]), Fraction(base[1]))
         directions = []
-        for a, b in edges:
-            pa, pb = exact_points[a], exact_points[b]
-            if orient2d(pa, pb, base) == 0 and (min(pa, pb) <= base <= max(pa, pb)):
+        through = set()
+        for k in set(grid.query_box(base[0], base[1], base[0], base[1])):
+            a, b = edges[k]
+            pa, pb = points[a], points[b]
+            if _ray_through_base(base, pa, pb):
+                through.add(k)
                 for q in (pa, pb):
                     if q != base:
-                        directions.append((q[0] - base[0], q[1] - base[1]))
-        probes = _sector_probes(directions)
-        for d in probes:
-            nearest = None
-            for a, b in edges:
-                s = _ray_hit(base, d, exact_points[a], exact_points[b])
-                if s is not None and not _ray_through_base(base, exact_points[a], exact_points[b]):
-                    nearest = s if nearest is None or s < nearest else nearest
-            t = Fraction(1) if nearest is None else nearest / 2
+                        directions.append((Fraction(q[0]) - base[0], Fraction(q[1]) - base[1]))
+        for d in _sector_probes(directions):
+            end = (base[0] + d[0], base[1] + d[1])
+            nearest = Fraction(1)
+            for k in set(grid.query_box(min(base[0], end[0]), min(base[1], end[1]),
+                                        max(base[0], end[0]), max(base[1], end[1]))):
+                if k in through:
+                    continue
+                a, b = edges[k]
+                hit = _ray_hit(base, d, points[a], points[b])
+                if hit is not None and hit < nearest:
+                    nearest = hit
+            t = nearest / 2
             p = (base[0] + t * d[0], base[1] + t * d[1])
-            w = winding_number(p, edges, exact_points)
+            w = winding_at(p, edges, points, grid)
             if w not in (0, 1):
                 return p, w
     return None
@@ -380,13 +372,14 @@ def _edge_grid(edges, points):
     return grid
 
 
-def winding_left_of(pid, edges, points, grid):
-    """Winding number of the directed edges just left of point `pid` (edges through it excluded).
+def winding_at(p, edges, points, grid):
+    """Winding number of the directed edges at point p, edges through p excluded.
 
-    Counts the edges that cross the horizontal line through the point strictly to its left, with
-    the usual half-open rule for endpoints on the line, using only the grid cells of its row.
+    Counts the edges that cross the horizontal line through p strictly to its left, with the
+    usual half-open rule for endpoints on the line, using only the grid cells of p's row. For a
+    point on no edge this is its winding number; for a vertex, the winding number just left of it
+    as seen by the other edges.
     """
-    p = points[pid]
     px, py = p
     seen = set()
     w = 0
@@ -406,6 +399,11 @@ def winding_left_of(pid, edges, points, grid):
                 if orient2d(points[a], points[b], p) > 0:
                     w += 1
     return w
+
+
+def winding_left_of(pid, edges, points, grid):
+    """Winding number just left of point `pid` as seen by the edges not through it (``winding_at``)."""
+    return winding_at(points[pid], edges, points, grid)
 
 
 def _components(edges, count):
@@ -493,7 +491,7 @@ def build_boundary(polygon):
         p = points[v]
         lower = [i for i, n in enumerate(order) if _half(points[n][0] - p[0], points[n][1] - p[1])]
         first = lower[0] if lower else 0
-        w_left = winding_left_of(v, edges, points, grid) if grid is not None else 0
+        w_left = winding_at(points[v], edges, points, grid) if grid is not None else 0
         if w_left != (0 if kinds[first] else 1):
             fail("a ring lies outside the outer ring or inside a hole, or rings overlap",
                  [points[v]], [origins[k] for k, (a, b) in enumerate(pieces) if v in (a, b)])
