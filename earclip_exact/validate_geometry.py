@@ -278,9 +278,9 @@ def winding_at(problem, edges, box, point):
     return total
 
 
-def beside(p, q, side):
-    """The perturbed point just beside the midpoint of segment pq: on its left for side=+1, right for -1."""
-    m = ((p[0] + q[0]) / 2, (p[1] + q[1]) / 2)
+def beside(p, q, side, at=None):
+    """The perturbed point just beside segment pq at `at` (default its midpoint): left for side=+1, right for -1."""
+    m = at if at is not None else ((p[0] + q[0]) / 2, (p[1] + q[1]) / 2)
     d = (q[0] - p[0], q[1] - p[1])
     return m, (-d[1] * side, d[0] * side), d
 
@@ -309,19 +309,62 @@ def find_ill_formed(problem, edges, near=None):
     if len(u) == 0:
         return None
     box = boxes(problem.xy, u, v)
-    keep = np.arange(len(u))
-    if near is not None:
-        xmin, xmax, ymin, ymax = box
-        keep = np.flatnonzero((xmin <= near[1]) & (near[0] <= xmax) & (ymin <= near[3]) & (near[2] <= ymax))
-    local_box = tuple(b[keep] for b in box)
-    pieces = split_into_pieces(problem, u[keep], v[keep], local_box)
-    for chain in walk_chains(pieces):
-        p, q, mult = chain[0]
-        left = winding_at(problem, edges, box, beside(p, q, 1))
-        for side, w in ((1, left), (-1, left - mult)):
-            if w not in (0, 1):
-                return witness_beside(problem, edges, p, q, side), w
+    if near is None:
+        for chain in walk_chains(split_into_pieces(problem, u, v, box)):
+            p, q, mult = chain[0]
+            left = winding_at(problem, edges, box, beside(p, q, 1))
+            for side, w in ((1, left), (-1, left - mult)):
+                if w not in (0, 1):
+                    return witness_beside(problem, edges, p, q, side), w
+        return None
+    # Only edges meeting the box: inside it, every crossing is among them, so the pieces are right
+    # there; outside it they may not be. So chains stop at vertices outside the box, w is asked at
+    # a point of the piece inside the box, and on both sides (another edge may overlap the piece
+    # outside the local set).
+    xmin, xmax, ymin, ymax = box
+    keep = np.flatnonzero((xmin <= near[1]) & (near[0] <= xmax) & (ymin <= near[3]) & (near[2] <= ymax))
+    pieces = split_into_pieces(problem, u[keep], v[keep], tuple(b[keep] for b in box))
+    region = exact_box(near, problem.float_exact)
+    inside = lambda point: region[0] <= point[0] <= region[1] and region[2] <= point[1] <= region[3]
+    for chain in walk_chains(pieces, joins=inside):
+        for p, q, _ in chain:
+            clipped = clip_to_box(p, q, region)
+            if clipped is None:
+                continue
+            at = ((clipped[0][0] + clipped[1][0]) / 2, (clipped[0][1] + clipped[1][1]) / 2)
+            for side in (1, -1):
+                w = winding_at(problem, edges, box, beside(p, q, side, at))
+                if w not in (0, 1):
+                    return witness_beside(problem, edges, p, q, side, at), w
+            break
     return None
+
+
+def exact_box(box, float_exact):
+    """A float box (xmin, xmax, ymin, ymax) as Fractions, widened by one ulp when coordinates were rounded."""
+    if float_exact:
+        return tuple(Fraction(float(b)) for b in box)
+    lo_x, hi_x, lo_y, hi_y = (float(b) for b in box)
+    return (Fraction(math.nextafter(lo_x, -math.inf)), Fraction(math.nextafter(hi_x, math.inf)),
+            Fraction(math.nextafter(lo_y, -math.inf)), Fraction(math.nextafter(hi_y, math.inf)))
+
+
+def clip_to_box(p, q, box):
+    """The part of segment pq inside the closed box, exactly (Liang-Barsky in Fractions), or None."""
+    lo, hi = Fraction(0), Fraction(1)
+    dx, dy = q[0] - p[0], q[1] - p[1]
+    for delta, start, low, high in ((dx, p[0], box[0], box[1]), (dy, p[1], box[2], box[3])):
+        if delta == 0:
+            if not low <= start <= high:
+                return None
+            continue
+        t1, t2 = (low - start) / delta, (high - start) / delta
+        if t1 > t2:
+            t1, t2 = t2, t1
+        lo, hi = max(lo, t1), min(hi, t2)
+        if lo > hi:
+            return None
+    return (p[0] + lo * dx, p[1] + lo * dy), (p[0] + hi * dx, p[1] + hi * dy)
 
 
 def split_into_pieces(problem, u, v, box):
@@ -366,10 +409,11 @@ def strictly_between(p, a, b):
     return min(a, b) < p < max(a, b)
 
 
-def walk_chains(pieces):
+def walk_chains(pieces, joins=None):
     """Yield the chains of pieces joined at degree-2 vertices, each a list of directed (p, q, multiplicity > 0).
 
-    Along a chain the face on the left (and the one on the right) stays the same.
+    Along a chain the face on the left (and the one on the right) stays the same. `joins`, when
+    given, says which vertices may join two pieces into one chain.
     """
     directed = [(p, q, m) if m > 0 else (q, p, -m) for (p, q), m in pieces.items()]
     degree, outgoing = {}, {}
@@ -386,7 +430,7 @@ def walk_chains(pieces):
             seen[step] = True
             chain.append(directed[step])
             head = directed[step][1]
-            if degree[head] != 2:
+            if degree[head] != 2 or (joins is not None and not joins(head)):
                 break
             step = outgoing[head][0]
         yield chain
@@ -414,13 +458,13 @@ def filled_boundary(problem, edges, rule):
     return out
 
 
-def witness_beside(problem, edges, p, q, side):
+def witness_beside(problem, edges, p, q, side, at=None):
     """An exact point on no edge, beside the midpoint of piece pq on the given side, with the same w.
 
-    It lies on the segment from the midpoint m to m + n (n: the piece's normal on that side), half
+    It lies on the segment from m (`at`, default the midpoint) to m + n (n: the piece's normal on that side), half
     way to the first edge met there; only edges whose box meets that segment's box are asked.
     """
-    m, n, _ = beside(p, q, side)
+    m, n, _ = beside(p, q, side, at)
     end = (m[0] + n[0], m[1] + n[1])
     u, v = edges
     xmin, xmax, ymin, ymax = boxes(problem.xy, u, v)

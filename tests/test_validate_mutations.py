@@ -93,6 +93,8 @@ def mutations(rings, triangles):
         moved = tri.copy()
         moved[k, 0] = len(vertices)
         yield f"move corner of {k} by one ulp", moved, moved_vertices
+    if 10 <= m <= 3000:
+        yield "drop every fifth", np.delete(tri, np.arange(0, m, 5), axis=0), None
     if m >= 2:
         a, b = 0, m - 1
         i = next((i for i in range(3) if vertices[tri[a, 0]].tolist() != vertices[tri[b, i]].tolist()), None)
@@ -107,7 +109,10 @@ def test_every_mutation_is_caught_and_the_original_accepted(name):
     rings, triangles = load(name)
     assert validate(rings, triangles).valid
     for what, broken, vertices in mutations(rings, triangles):
-        assert not validate(rings, broken, vertices).valid, what
+        report = validate(rings, broken, vertices)
+        assert not report.valid, what
+        # the input is well formed (it has a valid triangulation): no diagnosis may say otherwise
+        assert report.winding_defects == [], what
 
 
 def rotate(rings):
