@@ -31,6 +31,7 @@ line), and change the area by a few ulps. ``check_rounded`` decides exactly whet
 mesh is still valid.
 """
 import functools
+import math
 from fractions import Fraction
 
 from predicates import orient2d
@@ -325,8 +326,10 @@ class RoundingReport:
         Pairs of triangles whose interiors overlap on the rounded coordinates.
     t_junctions : list of (int, int)
         ``(vertex, triangle)``: the vertex lies in the open interior of an edge of the triangle.
-    area_change : fractions.Fraction
-        Area of the rounded mesh minus that of the exact one.
+    area_change : float
+        Area of the rounded mesh minus that of the exact one: each triangle's change exactly,
+        rounded to float and summed with ``math.fsum`` (an exact sum over many crossings grows
+        denominators of thousands of digits; this figure is for people, nothing depends on it).
     """
 
     def __init__(self, moved, bad_triangles, overlaps, t_junctions, area_change):
@@ -340,7 +343,7 @@ class RoundingReport:
     def __repr__(self):
         return (f"RoundingReport(valid={self.valid}, moved={len(self.moved)}, "
                 f"bad_triangles={len(self.bad_triangles)}, overlaps={len(self.overlaps)}, "
-                f"t_junctions={len(self.t_junctions)}, area_change={self.area_change})")
+                f"t_junctions={len(self.t_junctions)}, area_change={self.area_change:.3g})")
 
 
 def _double_area(a, b, c):
@@ -404,14 +407,15 @@ def check_rounded(triangulation):
     triangles = [tuple(row) for row in triangulation.triangles.tolist()]
     moved_set = set(moved)
     affected = [k for k, t in enumerate(triangles) if moved_set.intersection(t)]
-    area_change = Fraction(0)
+    changes = []
     bad = []
     for k in affected:
         a, b, c = triangles[k]
         if orient2d(rounded[a], rounded[b], rounded[c]) <= 0:
             bad.append(k)
-        area_change += (_double_area(rounded[a], rounded[b], rounded[c])
-                        - _double_area(exact[a], exact[b], exact[c])) / 2
+        changes.append(float((_double_area(rounded[a], rounded[b], rounded[c])
+                              - _double_area(exact[a], exact[b], exact[c])) / 2))
+    area_change = math.fsum(changes)
     overlaps, t_junctions = [], []
     if affected:
         overlaps, t_junctions = _find_overlaps(triangles, rounded, affected, set(bad))

@@ -1,4 +1,5 @@
 """Fill rules on hand-made crossing shapes, each checked by the exact slab oracle and by hand."""
+import math
 from fractions import Fraction
 
 import pytest
@@ -166,18 +167,23 @@ def test_fraction_input_coordinates():
 
 # ---------------------------------------------------------------------------- rounding
 
-def test_check_rounded_reports_moved_vertices_and_exact_area_change():
+def test_check_rounded_reports_moved_vertices_and_area_change():
     t = triangulate(THIRDS, fill_rule="nonzero")
     report = check_rounded(t)
     exact = t.exact_vertices
     moved = [i for i in range(t.n_input, len(exact))
              if tuple(Fraction(v) for v in t.vertices[i].tolist()) != exact[i]]
     assert report.moved == moved and moved
-    rounded_area = sum((((Fraction(b[0]) - Fraction(a[0])) * (Fraction(c[1]) - Fraction(a[1]))
-                         - (Fraction(b[1]) - Fraction(a[1])) * (Fraction(c[0]) - Fraction(a[0]))) / 2
-                        for a, b, c in (t.vertices[row].tolist() for row in t.triangles)),
-                       Fraction(0))
-    assert report.area_change == rounded_area - area(t)
+
+    def doubled_area(a, b, c):
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+
+    changes = []  # the documented figure: each triangle's exact change, as floats, fsum'ed
+    for row in t.triangles.tolist():
+        if set(row) & set(moved):
+            r = [tuple(Fraction(v) for v in t.vertices[i].tolist()) for i in row]
+            changes.append(float((doubled_area(*r) - doubled_area(*(exact[i] for i in row))) / 2))
+    assert report.area_change == math.fsum(changes) != 0
     assert report.valid  # these triangles are far from degenerate
 
 
