@@ -25,9 +25,10 @@ import math
 from fractions import Fraction
 
 import numpy as np
-from predicates import orient2d
+from predicates import orient2d, orient2d_batch
 
 from .errors import InvalidPolygonError
+from .candidates import box_point_pairs
 from .spatial import Grid
 from .sweep import SweepInconsistent, first_crossing
 
@@ -286,23 +287,15 @@ def split_at_points(edges, points):
     """Split every edge at the points lying in its open interior; return the pieces and their origins."""
     if not edges:
         return [], []
-    grid = Grid(*_bounding_box(points), len(points))
-    for pid, (x, y) in enumerate(points):
-        grid.add_point(pid, x, y)
+    if all(type(x) is float and type(y) is float for x, y in points):
+        inside = _points_inside_edges_batch(edges, points)
+    else:
+        inside = _points_inside_edges_scalar(edges, points)
     pieces, origins = [], []
     for k, (a, b) in enumerate(edges):
-        pa, pb = points[a], points[b]
-        inside = []
-        x0, x1 = (pa[0], pb[0]) if pa[0] <= pb[0] else (pb[0], pa[0])
-        y0, y1 = (pa[1], pb[1]) if pa[1] <= pb[1] else (pb[1], pa[1])
-        for pid in grid.query_box(x0, y0, x1, y1):
-            p = points[pid]
-            if x0 <= p[0] <= x1 and y0 <= p[1] <= y1 and pid != a and pid != b:
-                if orient2d(pa, pb, p) == 0:
-                    inside.append(pid)
-        if inside:
-            inside = sorted(set(inside), key=lambda pid: points[pid], reverse=pa > pb)
-            chain = [a] + inside + [b]
+        found = inside.get(k)
+        if found:
+            chain = [a] + sorted(set(found), key=lambda pid: points[pid], reverse=points[a] > points[b]) + [b]
             for u, v in zip(chain, chain[1:]):
                 pieces.append((u, v))
                 origins.append(k)
@@ -310,6 +303,45 @@ def split_at_points(edges, points):
             pieces.append((a, b))
             origins.append(k)
     return pieces, origins
+
+
+def _points_inside_edges_batch(edges, points):
+    """{edge index: [point ids in its open interior]} for float points, decided by orient2d_batch."""
+    xy = np.array(points, dtype=np.float64)
+    ends = np.array(edges, dtype=np.int64)
+    pa, pb = xy[ends[:, 0]], xy[ends[:, 1]]
+    boxes = np.column_stack([np.minimum(pa[:, 0], pb[:, 0]), np.minimum(pa[:, 1], pb[:, 1]),
+                             np.maximum(pa[:, 0], pb[:, 0]), np.maximum(pa[:, 1], pb[:, 1])])
+    edge_of, pid = box_point_pairs(boxes, xy)
+    keep = (pid != ends[edge_of, 0]) & (pid != ends[edge_of, 1])
+    q = xy[pid]
+    box = boxes[edge_of]
+    keep &= (box[:, 0] <= q[:, 0]) & (q[:, 0] <= box[:, 2]) & (box[:, 1] <= q[:, 1]) & (q[:, 1] <= box[:, 3])
+    edge_of, pid = edge_of[keep], pid[keep]
+    on_line = orient2d_batch(pa[edge_of], pb[edge_of], xy[pid]) == 0
+    inside = {}
+    for k, p in zip(edge_of[on_line].tolist(), pid[on_line].tolist()):
+        if points[p] != points[edges[k][0]] and points[p] != points[edges[k][1]]:
+            inside.setdefault(k, []).append(p)
+    return inside
+
+
+def _points_inside_edges_scalar(edges, points):
+    """{edge index: [point ids in its open interior]} for exact points of any type."""
+    grid = Grid(*_bounding_box(points), len(points))
+    for pid, (x, y) in enumerate(points):
+        grid.add_point(pid, x, y)
+    inside = {}
+    for k, (a, b) in enumerate(edges):
+        pa, pb = points[a], points[b]
+        x0, x1 = (pa[0], pb[0]) if pa[0] <= pb[0] else (pb[0], pa[0])
+        y0, y1 = (pa[1], pb[1]) if pa[1] <= pb[1] else (pb[1], pa[1])
+        for pid in grid.query_box(x0, y0, x1, y1):
+            p = points[pid]
+            if x0 <= p[0] <= x1 and y0 <= p[1] <= y1 and p != pa and p != pb:
+                if orient2d(pa, pb, p) == 0:
+                    inside.setdefault(k, []).append(pid)
+    return inside
 
 
 def cancel_pieces(pieces):

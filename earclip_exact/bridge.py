@@ -75,25 +75,30 @@ def _first_hit(m, points, segments, grid):
 
 
 def _visible_vertex(m, hit, points, point_grid):
-    """The vertex that M can see along the ray's hit edge (Eberly's rule, decided exactly)."""
+    """The vertex that M can see along the ray's hit edge (Eberly's rule, decided exactly).
+
+    The hit point I = (x, My) lies inside edge ab and P is the end of ab with the smaller x. A
+    point q is in the closed triangle M, I, P when it is on P's side of the horizontal line
+    through M (the line MI), on M's side of the line ab (the line IP), and on the triangle's side
+    of the line PM; so I itself is never constructed.
+    """
     (a, b), x = hit[1], hit[2]
     pm = points[m]
     pa, pb = points[a], points[b]
-    p = a if (pa[0], pa[1]) < (pb[0], pb[1]) else b
+    p = a if pa < pb else b
     pp = points[p]
-    pi = (x, Fraction(pm[1]))
-    s = orient2d(pm, pi, pp)
     upper = pp[1] > pm[1]
-    x0 = min(pp[0], x)
+    side_of_m = orient2d(pa, pb, pm)
+    side_of_mp = orient2d(pp, pm, pa if p == b else pb)  # the triangle lies where the other end of ab is
     best = p
-    for q in point_grid.query_box(x0, min(pp[1], pm[1]), pm[0], max(pp[1], pm[1])):
+    for q in point_grid.query_box(pp[0], min(pp[1], pm[1]), pm[0], max(pp[1], pm[1])):
         if q == m or q == best:
             continue
         pq = points[q]
-        if pq == pm or pq == pp:
+        if pq == pm or pq == pp or pq[0] >= pm[0]:
             continue
-        if (orient2d(pm, pi, pq) * s >= 0 and orient2d(pi, pp, pq) * s >= 0
-                and orient2d(pp, pm, pq) * s >= 0):
+        if (pq[1] >= pm[1] if upper else pq[1] <= pm[1]) and \
+                orient2d(pa, pb, pq) * side_of_m >= 0 and orient2d(pp, pm, pq) * side_of_mp >= 0:
             turn = orient2d(pm, points[best], pq)
             if (turn < 0 if upper else turn > 0):
                 continue  # q is further from the ray than best

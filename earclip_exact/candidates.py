@@ -1,0 +1,55 @@
+"""Candidate (box, point) pairs from a uniform grid, vectorized with numpy: a filter, never a decision.
+
+Cells are computed by the same monotone formula for points and for box corners (halve, subtract
+the halved minimum, scale by a positive constant, truncate), so a point inside a closed box always
+lands in a cell of the box's cell range; exact predicates then decide on the candidates.
+"""
+import numpy as np
+
+
+def _cells(values, low, scale, side):
+    cells = ((values * 0.5 - low) * scale).astype(np.int64)
+    return np.clip(cells, 0, side - 1)
+
+
+def box_point_pairs(boxes, xy):
+    """All (box index, point index) pairs whose grid cells meet, as two int64 arrays.
+
+    Parameters
+    ----------
+    boxes : ndarray, shape (m, 4)
+        Closed boxes ``x0, y0, x1, y1`` with x0 <= x1, y0 <= y1 (finite float64).
+    xy : ndarray, shape (n, 2)
+        Points (finite float64).
+    """
+    m, n = len(boxes), len(xy)
+    if m == 0 or n == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty
+    side = max(1, int(np.sqrt(n)))
+    hx0, hy0 = xy[:, 0].min() * 0.5, xy[:, 1].min() * 0.5
+    width = xy[:, 0].max() * 0.5 - hx0
+    height = xy[:, 1].max() * 0.5 - hy0
+    sx = side / width if width > 0 else 0.0
+    sy = side / height if height > 0 else 0.0
+    sx = sx if np.isfinite(sx) else 0.0
+    sy = sy if np.isfinite(sy) else 0.0
+    point_cell = _cells(xy[:, 0], hx0, sx, side) * side + _cells(xy[:, 1], hy0, sy, side)
+    order = np.argsort(point_cell, kind="stable")
+    sorted_cells = point_cell[order]
+    c0 = _cells(boxes[:, 0], hx0, sx, side)
+    c1 = _cells(boxes[:, 2], hx0, sx, side)
+    r0 = _cells(boxes[:, 1], hy0, sy, side)
+    r1 = _cells(boxes[:, 3], hy0, sy, side)
+    rows = r1 - r0 + 1
+    counts = (c1 - c0 + 1) * rows
+    box_of = np.repeat(np.arange(m, dtype=np.int64), counts)
+    local = np.arange(len(box_of), dtype=np.int64) - np.repeat(np.cumsum(counts) - counts, counts)
+    cell = (c0[box_of] + local // rows[box_of]) * side + r0[box_of] + local % rows[box_of]
+    lo = np.searchsorted(sorted_cells, cell, "left")
+    hi = np.searchsorted(sorted_cells, cell, "right")
+    hits = hi - lo
+    pair_box = np.repeat(box_of, hits)
+    start = np.repeat(lo, hits)
+    within = np.arange(len(pair_box), dtype=np.int64) - np.repeat(np.cumsum(hits) - hits, hits)
+    return pair_box, order[start + within]
