@@ -1,7 +1,7 @@
 """earclip-exact: exact polygon triangulation, an exact triangulation validator, formats and a CLI.
 
 Every geometric decision goes through the exact predicates of the ``predicates`` package.
-Public names are loaded on first use, so that importing one part does not import all of them.
+Public names other than ``validate`` and ``refine`` are loaded on first use.
 """
 import importlib
 
@@ -11,10 +11,16 @@ _EXPORTS = {
     "validate": "validate", "is_valid_triangulation": "validate",
     "check_triangulation": "validate", "ValidationReport": "validate",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",
-    "TriangulationDefectError": "errors",
+    "TriangulationDefectError": "errors", "check_rounded": "fillrule", "RoundingReport": "fillrule",
+    "insert_points": "refine", "quality_report": "quality",
 }
 
 __all__ = sorted(_EXPORTS)
+
+# These two share their module's name: bind the functions now, or importing the submodule first
+# (``from earclip_exact.validate import ...``) would leave the module under the package's name.
+from .refine import refine  # noqa: E402
+from .validate import validate  # noqa: E402
 __version__ = "0.1.0"
 
 

@@ -2,6 +2,7 @@
 from fractions import Fraction
 
 import numpy as np
+from predicates import to_float
 
 from .boundary import build_boundary
 from .bridge import bridge_holes
@@ -42,6 +43,10 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
         ``triangles`` index ``vertices``, whose first rows are the input vertices in input order.
         Every triangle is counter-clockwise with positive area; the triangles tile the region
         exactly; every input vertex on the region's boundary is a corner of the triangles there.
+        ``vertices`` are float64: input coordinates that are not floats are rounded there (beyond
+        the float range, to +-inf), and fill-rule crossing points are new rows rounded to the
+        nearest float64; ``exact_vertices`` holds every vertex exactly, and
+        ``earclip_exact.fillrule.check_rounded`` decides whether the rounded mesh is still valid.
         Input vertices not on the boundary (spike tips, points of zero-area rings, the second of
         two equal points) are not used.
 
@@ -112,7 +117,7 @@ def _finish(polygon, boundary):
         triangles.extend((rep[a], rep[b], rep[c])
                          for a, b, c in clip_ring(linked, start, boundary.points))
     points = list(zip(polygon.xs, polygon.ys)) + list(boundary.new_points)
-    vertices = np.array([(float(x), float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
+    vertices = np.array([(to_float(x), to_float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
     array = np.array(triangles, dtype=np.int64).reshape(-1, 3)
     return Triangulation(vertices, array, points, len(polygon.xs))
 

@@ -96,16 +96,20 @@ def _half(dx, dy):
     return 0 if dy > 0 or (dy == 0 and dx > 0) else 1
 
 
+def _half_towards(c, q):
+    """_half of the direction c -> q, by comparisons only (a difference of a float and an int or
+    Fraction is rounded in Python; a comparison never is)."""
+    return 0 if q[1] > c[1] or (q[1] == c[1] and q[0] > c[0]) else 1
+
+
 def sort_around(center, neighbours, points):
     """Return neighbour point ids sorted counter-clockwise by the direction center -> neighbour.
 
     Directions start at angle 0 (the +x axis) inclusive; no two neighbours may point the same way.
     """
-    cx, cy = points[center]
-
     def compare(p, q):
-        hp = _half(points[p][0] - cx, points[p][1] - cy)
-        hq = _half(points[q][0] - cx, points[q][1] - cy)
+        hp = _half_towards(points[center], points[p])
+        hq = _half_towards(points[center], points[q])
         if hp != hq:
             return hp - hq
         return -int(orient2d(points[center], points[p], points[q]))
@@ -521,7 +525,7 @@ def build_boundary(polygon):
         # order starts at angle 0; the first edge counter-clockwise from the -x direction is the
         # first one in the lower half-plane, or order[0] when none lies there.
         p = points[v]
-        lower = [i for i, n in enumerate(order) if _half(points[n][0] - p[0], points[n][1] - p[1])]
+        lower = [i for i, n in enumerate(order) if _half_towards(p, points[n])]
         first = lower[0] if lower else 0
         w_left = winding_at(points[v], edges, points, grid) if grid is not None else 0
         if w_left != (0 if kinds[first] else 1):

@@ -6,11 +6,20 @@ exact number to float). Hence a point inside a closed box always lands in a cell
 cell range: a query returns a superset of the true answers, and exact predicates decide the rest.
 """
 import math
+import sys
+
+
+_FLOAT_MAX = sys.float_info.max
 
 
 def _approx(value):
-    """Float approximation of an exact number (monotone in the value)."""
-    return value if type(value) is float else float(value)
+    """Float approximation of an exact number (monotone in the value), clamped to the float range."""
+    if type(value) is float:
+        return value
+    try:
+        return float(value)
+    except OverflowError:
+        return _FLOAT_MAX if value > 0 else -_FLOAT_MAX
 
 
 class Grid:
