@@ -34,6 +34,14 @@ def orient_rows(problem, i, j, k):
                     dtype=np.int8)
 
 
+def orient_rows_shared(problem, i, j, k):
+    """orient_rows, answering 0 without arithmetic where k is i or j (the same point id)."""
+    out = np.zeros(len(i), dtype=np.int8)
+    ask = np.flatnonzero((k != i) & (k != j))
+    out[ask] = orient_rows(problem, i[ask], j[ask], k[ask])
+    return out
+
+
 def ring_orientations(problem, rings):
     """Sign of the exact signed area of each ring (+1 counter-clockwise, -1 clockwise, 0 zero area).
 
@@ -374,8 +382,8 @@ def split_into_pieces(problem, u, v, box):
     """
     i, j = box_pairs(box, strict=False)
     a, b, c, d = u[i], v[i], u[j], v[j]
-    o1, o2 = orient_rows(problem, a, b, c), orient_rows(problem, a, b, d)
-    o3, o4 = orient_rows(problem, c, d, a), orient_rows(problem, c, d, b)
+    o1, o2 = orient_rows_shared(problem, a, b, c), orient_rows_shared(problem, a, b, d)
+    o3, o4 = orient_rows_shared(problem, c, d, a), orient_rows_shared(problem, c, d, b)
     meet = ~((o1 * o2 > 0) | (o3 * o4 > 0))
     crossing = meet & (o1 * o2 < 0) & (o3 * o4 < 0)
     z_c = (o1 == 0) & (c != a) & (c != b)
@@ -602,16 +610,18 @@ def split_at_vertices(problem, u, v):
         return empty, empty, empty
     i, j = box_pairs(boxes(xy, u, v), strict=False)
     a, b, c, d = u[i], v[i], u[j], v[j]
-    o1, o2 = orient_rows(problem, a, b, c), orient_rows(problem, a, b, d)
-    o3, o4 = orient_rows(problem, c, d, a), orient_rows(problem, c, d, b)
+    o1, o2 = orient_rows_shared(problem, a, b, c), orient_rows_shared(problem, a, b, d)
+    o3, o4 = orient_rows_shared(problem, c, d, a), orient_rows_shared(problem, c, d, b)
     if ((o1 * o2 < 0) & (o3 * o4 < 0)).any():
         return None
+    forward = lex_less(xy, u, v)
+    e_lo, e_hi = np.where(forward, u, v), np.where(forward, v, u)
     split_edge, split_point = [], []
     for zero, point, edge, e_u, e_v in ((o1 == 0, c, i, a, b), (o2 == 0, d, i, a, b),
                                          (o3 == 0, a, j, c, d), (o4 == 0, b, j, c, d)):
-        lo = np.where(lex_less(xy, e_u, e_v), e_u, e_v)
-        hi = np.where(lex_less(xy, e_u, e_v), e_v, e_u)
-        inside = zero & lex_less(xy, lo, point) & lex_less(xy, point, hi)
+        rows = np.flatnonzero(zero & (point != e_u) & (point != e_v))  # on the line, not an end
+        point, edge = point[rows], edge[rows]
+        inside = lex_less(xy, e_lo[edge], point) & lex_less(xy, point, e_hi[edge])
         split_edge.append(edge[inside])
         split_point.append(point[inside])
     split_edge, split_point = np.concatenate(split_edge), np.concatenate(split_point)
