@@ -62,7 +62,7 @@ import numpy as np
 from .errors import InputError, TriangulationDefectError
 from .validate_chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
                              reduce_on_lines, triangle_edges)
-from .validate_geometry import (beside, boxes, centroid_point, coverage_at, filled_boundary, find_ill_formed,
+from .validate_geometry import (a_proper_crossing, beside, boxes, centroid_point, coverage_at, filled_boundary, find_ill_formed,
                                 orient_rows, prove_well_formed,
                                 on_region_boundary, overlapping_pairs, points_inside_edges, ring_orientations, winding_at)
 from .validate_input import build_problem, with_points
@@ -395,7 +395,8 @@ class Validation:
         edge_box = boxes(p.xy, *self.boundary)
         ill = None  # the boundary of a filled region is well formed by construction
         if self.fill_rule is None:
-            ill = find_ill_formed(p, self.boundary, self.suspect_box(tri[suspects], pieces))
+            ill = self.find_ill_formed_quickly() or find_ill_formed(
+                p, self.boundary, self.suspect_box(tri[suspects], pieces))
         winding = []
         if ill is not None:
             winding.append(IllFormedInput("ill_formed_input", ill[0], ill[1]))
@@ -421,6 +422,21 @@ class Validation:
                 corners = tuple(p.exact_point(v) for v in tri[t].tolist())
                 self.defects.append(TriangleDefect("outside_region", t, corners))
         return winding
+
+    def find_ill_formed_quickly(self):
+        """Two ring edges crossing properly usually make w leave {0, 1} right there: look there first.
+
+        (Not always: an edge may be cancelled by its twin. A search near the crossing is exact
+        either way; finding nothing there proves nothing, and the caller searches further.)
+        """
+        p = self.problem
+        u, v = self.boundary
+        pair = a_proper_crossing(p, u, v)
+        if pair is None:
+            return None
+        ids = np.array([u[pair[0]], v[pair[0]], u[pair[1]], v[pair[1]]])
+        xy = p.xy[ids]
+        return find_ill_formed(p, self.boundary, (xy[:, 0].min(), xy[:, 0].max(), xy[:, 1].min(), xy[:, 1].max()))
 
     def suspect_box(self, suspect_tri, pieces):
         """The closed box of the suspect triangles and of the pieces where the chain does not vanish."""

@@ -598,6 +598,20 @@ def lex_less(xy, i, j):
     return (xy[i, 0] < xy[j, 0]) | ((xy[i, 0] == xy[j, 0]) & (xy[i, 1] < xy[j, 1]))
 
 
+def a_proper_crossing(problem, u, v):
+    """The indices (e, f) of two directed edges that cross at a point inside both, or None."""
+    if len(u) < 2:
+        return None
+    i, j = box_pairs(boxes(problem.xy, u, v), strict=False)
+    a, b, c, d = u[i], v[i], u[j], v[j]
+    o1, o2 = orient_rows_shared(problem, a, b, c), orient_rows_shared(problem, a, b, d)
+    crossing = np.flatnonzero(o1 * o2 < 0)
+    o3 = orient_rows_shared(problem, c[crossing], d[crossing], a[crossing])
+    o4 = orient_rows_shared(problem, c[crossing], d[crossing], b[crossing])
+    crossing = crossing[o3 * o4 < 0]
+    return (int(i[crossing[0]]), int(j[crossing[0]])) if len(crossing) else None
+
+
 def split_at_vertices(problem, u, v):
     """Pieces (p, q, multiplicity > 0) of the directed edges split at vertices inside them, merged by id.
 
