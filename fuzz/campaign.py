@@ -41,11 +41,15 @@ class Tally:
     saved: list = field(default_factory=list)
     saved_by_kind: dict = field(default_factory=dict)
     flaky: int = 0
+    by_family: dict = field(default_factory=dict)  # family -> [cases, failing]
 
-    def add(self, kinds):
+    def add(self, kinds, family=None):
         self.cases += 1
+        counts = self.by_family.setdefault(family, [0, 0])
+        counts[0] += 1
         if kinds:
             self.failing += 1
+            counts[1] += 1
             kind = primary_kind(kinds)
             self.by_kind[kind] = self.by_kind.get(kind, 0) + 1
 
@@ -145,7 +149,7 @@ def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None,
                 outcome = target.run(rings)
                 kinds = judge(rings, outcome, family)
                 if not shrinking:
-                    tally.add(kinds)
+                    tally.add(kinds, family)
                 show()
                 if not kinds:
                     return

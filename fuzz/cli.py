@@ -77,6 +77,8 @@ def run_command(args):
     print(f"{args.target}: {tally.cases} cases, {tally.failing} failing")
     for kind, count in sorted(tally.by_kind.items()):
         print(f"  {kind}: {count}")
+    print("  by family (failing/cases): " + ", ".join(
+        f"{family} {failing}/{cases}" for family, (cases, failing) in sorted(tally.by_family.items())))
     for path in tally.saved:
         print(f"  saved {path}")
     return 1 if tally.failing and args.target == "earclip_exact" else 0
