@@ -132,3 +132,15 @@ def test_exact_transforms_keep_the_verdict(name):
         moved = transform(rings)
         assert validate(moved, tri[:, ::-1] if reverse else tri).valid
         assert not validate(moved, first_broken[:, ::-1] if reverse else first_broken).valid
+
+
+def test_box_limited_search_does_not_call_well_formed_input_ill_formed():
+    # Triangle's triangulation of water2 (holes seeded): invalid, but the input is well formed (it
+    # has a valid triangulation). Searching only near the suspects once inferred w across a piece
+    # that another edge overlapped outside the box, and reported w = -1 at (-555.5, 1389.5).
+    rings, _ = load("water2.json")
+    with open(os.path.join(HERE, "data", "validator_regressions", "water2-triangle.json"), encoding="utf-8") as handle:
+        stored = json.load(handle)
+    report = validate(rings, stored["triangles"], stored["vertices"])
+    assert not report.valid
+    assert report.winding_defects == []
