@@ -15,6 +15,8 @@ def add_parser(subparsers):
     p.add_argument("-o", "--output", required=True, help="the SVG file to write ('-' for stdout)")
     p.add_argument("--width", type=int, default=800, help="picture width in pixels (default 800)")
     p.add_argument("--title", help="a caption (default: the file names)")
+    p.add_argument("--fill-rule", choices=("evenodd", "nonzero", "positive", "negative", "abs_geq_two"),
+                   help="take the rings as given and validate against the region this rule fills")
     p.set_defaults(run=run)
     return p
 
@@ -29,7 +31,8 @@ def run(args):
         raise InputError("--width must be at least 50")
     title = args.title if args.title is not None else " + ".join(
         str(p) for p in (args.polygon, args.triangles) if p)
-    text = render_svg(rings, triangles, vertices=vertices, width=args.width, title=title)
+    text = render_svg(rings, triangles, vertices=vertices, width=args.width, title=title,
+                      fill_rule=args.fill_rule)
     if args.output == "-":
         sys.stdout.write(text)
         return 0

@@ -25,6 +25,8 @@ def add_parser(subparsers):
     p.add_argument("--no-steiner", action="store_true",
                    help="count triangle corners that are not input vertices as defects")
     p.add_argument("--max-defects", type=int, default=20, help="how many defects to list (default 20)")
+    p.add_argument("--fill-rule", choices=("evenodd", "nonzero", "positive", "negative", "abs_geq_two"),
+                   help="take the rings as given and validate against the region this rule fills")
     p.set_defaults(run=run)
     return p
 
@@ -75,7 +77,7 @@ def run(args):
     from .validate import validate
     rings = load_rings(args.polygon)
     triangles, vertices = load_triangles(args.triangles)
-    report = validate(rings, triangles, vertices, allow_steiner=not args.no_steiner)
+    report = validate(rings, triangles, vertices, allow_steiner=not args.no_steiner, fill_rule=args.fill_rule)
     if args.json:
         json.dump(report.to_json(), sys.stdout, indent=1)
         sys.stdout.write("\n")

@@ -26,7 +26,7 @@ STYLE = {  # what each defect looks like, and its legend label
 
 
 def render_svg(rings, triangles=None, report=None, *, vertices=None, width=800, title=None,
-               check=True):
+               check=True, fill_rule=None):
     """Return an SVG picture of the rings and triangles, defects highlighted, with a legend.
 
     Parameters
@@ -43,6 +43,10 @@ def render_svg(rings, triangles=None, report=None, *, vertices=None, width=800, 
         Width of the drawing in pixels (the height follows the aspect ratio).
     title : str, optional
         A line of text drawn at the top.
+    check : bool
+        Validate the triangles when no report is given (default True).
+    fill_rule : str, optional
+        Passed to ``validate`` when validating here.
 
     Returns
     -------
@@ -58,7 +62,7 @@ def render_svg(rings, triangles=None, report=None, *, vertices=None, width=800, 
     problem = build_problem(rings, triangles, vertices)
     if report is None and check and triangles is not None:
         from .validate import validate
-        report = validate(rings, triangles, vertices)
+        report = validate(rings, triangles, vertices, fill_rule=fill_rule)
     xy = problem.xy
     ring_paths = [xy[ids] for ids in problem.rings if len(ids)]
     tri_xy = xy[problem.triangles] if len(problem.triangles) else np.zeros((0, 3, 2))

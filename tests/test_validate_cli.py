@@ -65,3 +65,12 @@ def test_malformed_input_exits_2_without_traceback(files, capsys, polygon, trian
 def test_missing_file_exits_2(files, capsys):
     assert main(["validate", "/nonexistent/p.json", files("t.json", [])]) == 2
     assert "cannot read" in capsys.readouterr().err
+
+
+def test_fill_rule_option(files):
+    bowtie = [[[0, 0], [2, 2], [2, 0], [0, 2]]]
+    both = [[[0, 0], [1, 1], [0, 2]], [[1, 1], [2, 0], [2, 2]]]
+    assert main(["validate", files("p.json", bowtie), files("t.json", both), "--fill-rule", "nonzero"]) == 0
+    assert main(["validate", files("p.json", bowtie), files("t.json", both), "--fill-rule", "positive"]) == 1
+    assert main(["render", files("p.json", bowtie), files("t.json", both), "--fill-rule", "nonzero",
+                 "-o", files("out.svg", "")]) == 0
