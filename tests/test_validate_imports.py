@@ -5,9 +5,11 @@ import os
 import pytest
 
 PACKAGE = os.path.join(os.path.dirname(__file__), "..", "earclip_exact")
-MINE = ["validate.py", "validate_input.py", "validate_chain.py", "validate_geometry.py", "render.py",
+MINE = ["validate.py", "validate_input.py", "validate_chain.py", "validate_geometry.py", "validate_wellformed.py",
+        "render.py",
         "compare.py", "cmd_validate.py", "cmd_render.py"]
 ALLOWED_LOCAL = {"errors", "formats", "validate", "validate_input", "validate_chain", "validate_geometry",
+                 "validate_wellformed",
                  "render", "cmd_validate"}
 ALLOWED_TOP = {"numpy", "predicates", "earclip_exact"}
 PEERS = {"mapbox_earcut", "earcut", "triangle", "shapely", "manifold3d"}  # compare.py's workers only
