@@ -30,10 +30,11 @@ def box_point_pairs(boxes, xy):
     hx0, hy0 = xy[:, 0].min() * 0.5, xy[:, 1].min() * 0.5
     width = xy[:, 0].max() * 0.5 - hx0
     height = xy[:, 1].max() * 0.5 - hy0
-    sx = side / width if width > 0 else 0.0
-    sy = side / height if height > 0 else 0.0
-    sx = sx if np.isfinite(sx) else 0.0
-    sy = sy if np.isfinite(sy) else 0.0
+    with np.errstate(over="ignore"):  # a range below the float range: one column (or row)
+        sx = side / width if width > 0 else 0.0
+        sy = side / height if height > 0 else 0.0
+    sx = float(sx) if np.isfinite(sx) else 0.0
+    sy = float(sy) if np.isfinite(sy) else 0.0
     point_cell = _cells(xy[:, 0], hx0, sx, side) * side + _cells(xy[:, 1], hy0, sy, side)
     order = np.argsort(point_cell, kind="stable")
     sorted_cells = point_cell[order]
