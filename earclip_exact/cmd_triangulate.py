@@ -1,5 +1,6 @@
 """``earclip-exact triangulate IN.json [-o OUT.json] [--svg OUT.svg]``: triangulate a rings or GeoJSON file."""
 import sys
+import time
 
 from .errors import InputError
 from .formats import polygon_from_json, read_json, write_json
@@ -36,6 +37,8 @@ def run(args):
     polygon = polygon_from_json(read_json(args.input))
     if isinstance(polygon, dict) and isinstance(polygon.get("rings"), list):
         polygon = polygon["rings"]
+    started = time.perf_counter()
+    print(f"triangulating {_vertex_count(polygon)} vertices ...", file=sys.stderr, flush=True)
     result = triangulate(polygon, fill_rule=args.fill_rule)
     if args.stats:
         from .quality import format_report, quality_report
@@ -49,8 +52,17 @@ def run(args):
     write_json(args.output, triangulation_document(result))
     if args.svg:
         write_svg(args.svg, polygon, result)
-    print(f"{len(result.triangles)} triangles over {len(result.vertices)} vertices", file=sys.stderr)
+    print(f"{len(result.triangles)} triangles over {len(result.vertices)} vertices "
+          f"in {time.perf_counter() - started:.2f} s", file=sys.stderr)
     return 0
+
+
+def _vertex_count(polygon):
+    """How many vertices a rings list or GeoJSON polygon has (for the progress line)."""
+    try:
+        return sum(len(ring) for ring in _rings_of(polygon))
+    except TypeError:
+        return "?"
 
 
 def write_svg(path, polygon, result):
