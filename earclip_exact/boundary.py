@@ -28,7 +28,7 @@ import numpy as np
 from predicates import orient2d, orient2d_batch
 
 from .errors import InvalidPolygonError
-from .candidates import box_point_pairs
+from .candidates import box_box_pairs, box_point_pairs
 from .spatial import Grid
 from .sweep import SweepInconsistent, first_crossing
 
@@ -311,8 +311,8 @@ def split_at_points(edges, points):
 
 def _points_inside_edges_batch(edges, points):
     """{edge index: [point ids in its open interior]} for float points, decided by orient2d_batch."""
-    xy = np.array(points, dtype=np.float64)
-    ends = np.array(edges, dtype=np.int64)
+    xy = np.array(points, dtype=np.float64).reshape(-1, 2)
+    ends = np.array(edges, dtype=np.int64).reshape(-1, 2)
     pa, pb = xy[ends[:, 0]], xy[ends[:, 1]]
     boxes = np.column_stack([np.minimum(pa[:, 0], pb[:, 0]), np.minimum(pa[:, 1], pb[:, 1]),
                              np.maximum(pa[:, 0], pb[:, 0]), np.maximum(pa[:, 1], pb[:, 1])])
@@ -358,9 +358,17 @@ def cancel_pieces(pieces):
 
 
 def find_crossing(edges, points):
-    """Return a pair of indices of edges that cross properly, or None (a sweep, near n log n)."""
+    """Return a pair of indices of edges that cross properly, or None.
+
+    Float points whose edges spread evenly over a grid are checked in one batch of candidate
+    pairs (numpy and ``orient2d_batch``); otherwise an exact sweep does it in near n log n.
+    """
     if len(edges) < 2:
         return None
+    if all(type(x) is float and type(y) is float for x, y in points):
+        found = _find_crossing_batch(edges, points)
+        if found is not False:
+            return found
 
     def crosses(i, j):
         (a, b), (c, d) = edges[i], edges[j]
@@ -370,6 +378,36 @@ def find_crossing(edges, points):
         return first_crossing([(points[a], points[b]) for a, b in edges], crosses)
     except SweepInconsistent:
         return find_crossing_by_grid(edges, points)
+
+
+def _find_crossing_batch(edges, points):
+    """find_crossing by grid candidate pairs decided with orient2d_batch; False if too crowded."""
+    xy = np.array(points, dtype=np.float64).reshape(-1, 2)
+    ends = np.array(edges, dtype=np.int64).reshape(-1, 2)
+    pa, pb = xy[ends[:, 0]], xy[ends[:, 1]]
+    boxes = np.column_stack([np.minimum(pa[:, 0], pb[:, 0]), np.minimum(pa[:, 1], pb[:, 1]),
+                             np.maximum(pa[:, 0], pb[:, 0]), np.maximum(pa[:, 1], pb[:, 1])])
+    pairs = box_box_pairs(boxes)
+    if pairs is None:
+        return False
+    i, j = pairs
+    a, b, c, d = ends[i, 0], ends[i, 1], ends[j, 0], ends[j, 1]
+    keep = (a != c) & (a != d) & (b != c) & (b != d)  # edges sharing an end never cross properly
+    bi, bj = boxes[i], boxes[j]
+    keep &= ((bi[:, 0] <= bj[:, 2]) & (bj[:, 0] <= bi[:, 2])
+             & (bi[:, 1] <= bj[:, 3]) & (bj[:, 1] <= bi[:, 3]))
+    i, j, a, b, c, d = i[keep], j[keep], a[keep], b[keep], c[keep], d[keep]
+    if len(i) == 0:
+        return None
+    o1 = orient2d_batch(xy[a], xy[b], xy[c])
+    o2 = orient2d_batch(xy[a], xy[b], xy[d])
+    o3 = orient2d_batch(xy[c], xy[d], xy[a])
+    o4 = orient2d_batch(xy[c], xy[d], xy[b])
+    crossing = np.flatnonzero((o1 * o2 < 0) & (o3 * o4 < 0))
+    if len(crossing) == 0:
+        return None
+    k = int(crossing[0])
+    return int(i[k]), int(j[k])
 
 
 def find_crossing_by_grid(edges, points):

@@ -54,3 +54,55 @@ def box_point_pairs(boxes, xy):
     start = np.repeat(lo, hits)
     within = np.arange(len(pair_box), dtype=np.int64) - np.repeat(np.cumsum(hits) - hits, hits)
     return pair_box, order[start + within]
+
+
+def box_box_pairs(boxes, max_per_cell=64):
+    """Pairs (i < j) of boxes that share a grid cell, as two int64 arrays; None when too crowded.
+
+    The grid has about one cell per box. Returns None when some cell holds more than
+    `max_per_cell` boxes, where pairing by cells stops paying (long edges); callers then use a
+    sweep instead.
+    """
+    m = len(boxes)
+    empty = np.zeros(0, dtype=np.int64)
+    if m < 2:
+        return empty, empty
+    side = max(1, int(np.sqrt(m)))
+    hx0, hy0 = boxes[:, 0].min() * 0.5, boxes[:, 1].min() * 0.5
+    width = boxes[:, 2].max() * 0.5 - hx0
+    height = boxes[:, 3].max() * 0.5 - hy0
+    with np.errstate(over="ignore"):
+        sx = side / width if width > 0 else 0.0
+        sy = side / height if height > 0 else 0.0
+    sx = float(sx) if np.isfinite(sx) else 0.0
+    sy = float(sy) if np.isfinite(sy) else 0.0
+    c0 = _cells(boxes[:, 0], hx0, sx, side)
+    c1 = _cells(boxes[:, 2], hx0, sx, side)
+    r0 = _cells(boxes[:, 1], hy0, sy, side)
+    r1 = _cells(boxes[:, 3], hy0, sy, side)
+    rows = r1 - r0 + 1
+    counts = (c1 - c0 + 1) * rows
+    if counts.sum() > 64 * m:
+        return None
+    box_of = np.repeat(np.arange(m, dtype=np.int64), counts)
+    local = np.arange(len(box_of), dtype=np.int64) - np.repeat(np.cumsum(counts) - counts, counts)
+    cell = (c0[box_of] + local // rows[box_of]) * side + r0[box_of] + local % rows[box_of]
+    order = np.argsort(cell, kind="stable")
+    cell, box_of = cell[order], box_of[order]
+    firsts, seconds = [], []
+    for d in range(1, max_per_cell + 1):
+        same = cell[d:] == cell[:-d]
+        if not same.any():
+            break
+        firsts.append(box_of[:-d][same])
+        seconds.append(box_of[d:][same])
+    else:
+        if len(cell) > max_per_cell and (cell[max_per_cell:] == cell[:-max_per_cell]).any():
+            return None
+    if not firsts:
+        return empty, empty
+    i = np.concatenate(firsts)
+    j = np.concatenate(seconds)
+    lo, hi = np.minimum(i, j), np.maximum(i, j)
+    key = np.unique(lo * m + hi)
+    return key // m, key % m

@@ -45,3 +45,20 @@ def test_sweep_matches_all_pairs(segments):
     assert (found is not None) == expected
     if found is not None:
         assert cross(*segments[found[0]], *segments[found[1]])
+
+
+@given(segments_strategy)
+@settings(max_examples=400, deadline=None)
+def test_batch_crossing_check_matches_all_pairs(segments):
+    from earclip_exact.boundary import _find_crossing_batch
+    points = sorted({(float(x), float(y)) for s in segments for x, y in s})
+    pid = {p: k for k, p in enumerate(points)}
+    edges = [(pid[tuple(map(float, a))], pid[tuple(map(float, b))]) for a, b in segments]
+    expected = any(cross(*segments[i], *segments[j])
+                   for i in range(len(segments)) for j in range(i + 1, len(segments)))
+    found = _find_crossing_batch(edges, points)
+    if found is False:
+        return  # too crowded for the batch: the sweep decides (tested above)
+    assert (found is not None) == expected
+    if found is not None:
+        assert cross(*segments[found[0]], *segments[found[1]])
