@@ -117,14 +117,6 @@ def sort_around(center, neighbours, points):
     return sorted(neighbours, key=functools.cmp_to_key(compare))
 
 
-def _strictly_between(p, a, b):
-    """For p collinear with a and b: True when p lies in the open segment ab (p != a, b)."""
-    if p == a or p == b:
-        return False
-    return (min(a[0], b[0]) <= p[0] <= max(a[0], b[0])
-            and min(a[1], b[1]) <= p[1] <= max(a[1], b[1]))
-
-
 def segments_cross(a, b, c, d):
     """True when the segments ab and cd cross properly (one common point, interior to both)."""
     o1 = orient2d(a, b, c)

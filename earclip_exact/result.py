@@ -46,7 +46,3 @@ class Triangulation:
     def flat(self):
         """The triangles as a flat list of vertex indices, earcut's output form."""
         return self.triangles.reshape(-1).tolist()
-
-    @staticmethod
-    def empty_triangles():
-        return np.zeros((0, 3), dtype=np.int64)
