@@ -21,7 +21,6 @@ other components by an exact ray cast, which fixes k; k must be 0. A proper cros
 three values around the crossing point, so it is ill-formed as well.
 """
 import functools
-import math
 from fractions import Fraction
 
 import numpy as np

@@ -82,7 +82,7 @@ def _visible_vertex(m, hit, points, point_grid):
     through M (the line MI), on M's side of the line ab (the line IP), and on the triangle's side
     of the line PM; so I itself is never constructed.
     """
-    (a, b), x = hit[1], hit[2]
+    a, b = hit[1]
     pm = points[m]
     pa, pb = points[a], points[b]
     p = a if pa < pb else b

@@ -1,7 +1,6 @@
 """The Triangulation result type."""
 from fractions import Fraction
 
-import numpy as np
 
 
 class Triangulation:
