@@ -35,9 +35,13 @@ to look at only shrinks.
 """
 from collections import deque
 
-from predicates import orient2d
+import numpy as np
+from predicates import orient2d, orient2d_batch
 
 from .spatial import Grid
+
+
+_BATCH = 24  # from this many candidates on, one vectorized exact test beats a Python loop
 
 
 class NoEarError(AssertionError):
@@ -80,6 +84,8 @@ class _Clipper:
         for n in nodes:
             at.setdefault(point[n], []).append(n)
         self.pinched = {pid: ns for pid, ns in at.items() if len(ns) > 1}
+        floats = all(type(x) is float for x in xs) and all(type(y) is float for y in ys)
+        self.xy = np.array(points, dtype=np.float64) if floats else None
 
     def update_convexity(self, n):
         point, nxt, prv, points = self.rings.point, self.rings.next, self.rings.prev, self.points
@@ -116,19 +122,35 @@ class _Clipper:
         y0 = min(pa[1], pb[1], pc[1])
         y1 = max(pa[1], pb[1], pc[1])
         turn = self.turn
+        candidates = []
         for q in self.grid.query_box(x0, y0, x1, y1):
             if not alive[q] or turn[q] >= 0 or q == a or q == c:
                 continue
             iq = point[q]
             if iq == ia or iq == ib or iq == ic:
                 continue  # a corner point: its nodes passed the sector test above
-            pq = points[iq]
-            qx, qy = pq
-            if qx < x0 or qx > x1 or qy < y0 or qy > y1:
-                continue
+            qx, qy = points[iq]
+            if x0 <= qx <= x1 and y0 <= qy <= y1:
+                candidates.append(q)
+        if len(candidates) >= _BATCH and self.xy is not None:
+            return self._first_inside_batch(candidates, ia, ib, ic)
+        for q in candidates:
+            pq = points[point[q]]
             if orient2d(pa, pb, pq) >= 0 and orient2d(pb, pc, pq) >= 0 and orient2d(pc, pa, pq) >= 0:
                 return q
         return None
+
+    def _first_inside_batch(self, candidates, ia, ib, ic):
+        """The first candidate node in the closed triangle of points ia, ib, ic (orient2d_batch)."""
+        q = self.xy[[self.rings.point[n] for n in candidates]]
+        k = len(q)
+        pa = np.broadcast_to(self.xy[ia], (k, 2))
+        pb = np.broadcast_to(self.xy[ib], (k, 2))
+        pc = np.broadcast_to(self.xy[ic], (k, 2))
+        inside = ((orient2d_batch(pa, pb, q) >= 0) & (orient2d_batch(pb, pc, q) >= 0)
+                  & (orient2d_batch(pc, pa, q) >= 0))
+        hits = np.flatnonzero(inside)
+        return candidates[int(hits[0])] if len(hits) else None
 
 
 def clip_ring(rings, start, points):
