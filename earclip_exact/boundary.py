@@ -17,8 +17,15 @@ number as the input off the edges. Across a net edge of multiplicity m, w jumps 
 counter-clockwise), so w takes only two consecutive values around the vertex exactly when the
 edges alternate; then every face touching one connected component of edges has w in {k, k+1} for
 one k. The face just left of the component's lexicographically smallest vertex gets its w from the
-other components by an exact ray cast, which fixes k; k must be 0. A proper crossing makes w take
-three values around the crossing point, so it is ill-formed as well.
+other components by an exact ray cast, which fixes k; k must be 0. A proper crossing of two edges
+makes w take three values around the crossing point, so it is ill-formed as well; where three or
+more edges cross at one point, in and out alternately, w may stay in {0, 1}: the polygon is then
+well formed, the crossing point is a corner the region needs, and it becomes a new vertex (the
+exact arrangement of ``fillrule.boundary_of_edges`` computes that boundary).
+
+A ring of zero signed area has no orientation and is taken as given (as in the validator): a
+degenerate one (all its pieces cancel) contributes nothing, and a figure eight whose lobes cancel
+in area is rejected wherever its lobes make w leave {0, 1}.
 """
 import functools
 from fractions import Fraction
@@ -27,7 +34,7 @@ import numpy as np
 from predicates import orient2d, orient2d_batch
 
 from .errors import InvalidPolygonError
-from .candidates import box_box_pairs, box_point_pairs
+from .candidates import box_box_pairs, iter_box_point_pairs
 from .spatial import Grid
 from .sweep import SweepInconsistent, first_crossing
 
@@ -307,17 +314,17 @@ def _points_inside_edges_batch(edges, points):
     pa, pb = xy[ends[:, 0]], xy[ends[:, 1]]
     boxes = np.column_stack([np.minimum(pa[:, 0], pb[:, 0]), np.minimum(pa[:, 1], pb[:, 1]),
                              np.maximum(pa[:, 0], pb[:, 0]), np.maximum(pa[:, 1], pb[:, 1])])
-    edge_of, pid = box_point_pairs(boxes, xy)
-    keep = (pid != ends[edge_of, 0]) & (pid != ends[edge_of, 1])
-    q = xy[pid]
-    box = boxes[edge_of]
-    keep &= (box[:, 0] <= q[:, 0]) & (q[:, 0] <= box[:, 2]) & (box[:, 1] <= q[:, 1]) & (q[:, 1] <= box[:, 3])
-    edge_of, pid = edge_of[keep], pid[keep]
-    on_line = orient2d_batch(pa[edge_of], pb[edge_of], xy[pid]) == 0
     inside = {}
-    for k, p in zip(edge_of[on_line].tolist(), pid[on_line].tolist()):
-        if points[p] != points[edges[k][0]] and points[p] != points[edges[k][1]]:
-            inside.setdefault(k, []).append(p)
+    for edge_of, pid in iter_box_point_pairs(boxes, xy):
+        keep = (pid != ends[edge_of, 0]) & (pid != ends[edge_of, 1])
+        q = xy[pid]
+        box = boxes[edge_of]
+        keep &= (box[:, 0] <= q[:, 0]) & (q[:, 0] <= box[:, 2]) & (box[:, 1] <= q[:, 1]) & (q[:, 1] <= box[:, 3])
+        edge_of, pid = edge_of[keep], pid[keep]
+        on_line = orient2d_batch(pa[edge_of], pb[edge_of], xy[pid]) == 0
+        for k, p in zip(edge_of[on_line].tolist(), pid[on_line].tolist()):
+            if points[p] != points[edges[k][0]] and points[p] != points[edges[k][1]]:
+                inside.setdefault(k, []).append(p)
     return inside
 
 
@@ -525,6 +532,12 @@ def build_boundary(polygon):
         sx, sy = pd[0] - pc[0], pd[1] - pc[1]
         t = ((pc[0] - pa[0]) * sy - (pc[1] - pa[1]) * sx) / (rx * sy - ry * sx)
         x = (pa[0] + t * rx, pa[1] + t * ry)
+        if find_witness([x], rings.edges, points) is None:
+            # Three or more edges through one point, alternating in and out: w stays in {0, 1}
+            # there, and the region needs the crossing point as a vertex of its own.
+            from .fillrule import boundary_of_edges
+            return boundary_of_edges(list(points), list(rings.representative), list(rings.edges),
+                                     len(polygon.xs), "positive")
         involved = [origins[k] for k, (p, q) in enumerate(pieces) if {p, q} in ({a, b}, {c, d})]
         fail("edges cross", [x], involved)
     outgoing = {}

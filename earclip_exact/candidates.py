@@ -6,14 +6,16 @@ lands in a cell of the box's cell range; exact predicates then decide on the can
 """
 import numpy as np
 
+_CHUNK = 1 << 20  # cells expanded at once
+
 
 def _cells(values, low, scale, side):
     cells = ((values * 0.5 - low) * scale).astype(np.int64)
     return np.clip(cells, 0, side - 1)
 
 
-def box_point_pairs(boxes, xy):
-    """All (box index, point index) pairs whose grid cells meet, as two int64 arrays.
+def iter_box_point_pairs(boxes, xy):
+    """The (box index, point index) pairs whose grid cells meet, in chunks of bounded size.
 
     Parameters
     ----------
@@ -24,8 +26,7 @@ def box_point_pairs(boxes, xy):
     """
     m, n = len(boxes), len(xy)
     if m == 0 or n == 0:
-        empty = np.zeros(0, dtype=np.int64)
-        return empty, empty
+        return
     side = max(1, int(np.sqrt(n)))
     hx0, hy0 = xy[:, 0].min() * 0.5, xy[:, 1].min() * 0.5
     width = xy[:, 0].max() * 0.5 - hx0
@@ -44,16 +45,22 @@ def box_point_pairs(boxes, xy):
     r1 = _cells(boxes[:, 3], hy0, sy, side)
     rows = r1 - r0 + 1
     counts = (c1 - c0 + 1) * rows
-    box_of = np.repeat(np.arange(m, dtype=np.int64), counts)
-    local = np.arange(len(box_of), dtype=np.int64) - np.repeat(np.cumsum(counts) - counts, counts)
-    cell = (c0[box_of] + local // rows[box_of]) * side + r0[box_of] + local % rows[box_of]
-    lo = np.searchsorted(sorted_cells, cell, "left")
-    hi = np.searchsorted(sorted_cells, cell, "right")
-    hits = hi - lo
-    pair_box = np.repeat(box_of, hits)
-    start = np.repeat(lo, hits)
-    within = np.arange(len(pair_box), dtype=np.int64) - np.repeat(np.cumsum(hits) - hits, hits)
-    return pair_box, order[start + within]
+    # Boxes go in chunks of about _CHUNK cells, so long edges cost time, never unbounded memory.
+    total = np.cumsum(counts)
+    start = 0
+    while start < m:
+        stop = max(start + 1, int(np.searchsorted(total, total[start] - counts[start] + _CHUNK, "right")))
+        part = np.arange(start, stop, dtype=np.int64)
+        start = stop
+        cnt = counts[part]
+        box_of = np.repeat(part, cnt)
+        local = np.arange(len(box_of), dtype=np.int64) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+        cell = (c0[box_of] + local // rows[box_of]) * side + r0[box_of] + local % rows[box_of]
+        lo = np.searchsorted(sorted_cells, cell, "left")
+        hits = np.searchsorted(sorted_cells, cell, "right") - lo
+        pair_box = np.repeat(box_of, hits)
+        within = np.arange(len(pair_box), dtype=np.int64) - np.repeat(np.cumsum(hits) - hits, hits)
+        yield pair_box, order[np.repeat(lo, hits) + within]
 
 
 def box_box_pairs(boxes, max_per_cell=64):

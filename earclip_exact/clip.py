@@ -17,8 +17,8 @@ corner into the angle (refused by 3). Cutting the ear keeps the ring weakly simp
 every point off the open interior of every edge. Such an ear always exists while more than three
 nodes remain: any triangulation of the face with the bridges as edges has a tree as its dual graph
 (the cut face is simply connected and has no interior vertices), and a leaf of that tree is an
-ear that passes all three tests. So the loop below finds one in every pass around the ring; not
-finding one is a bug, reported as such, never guessed around.
+ear that passes all three tests. So the queue below always holds one; not finding one is a bug,
+reported as such, never guessed around.
 
 Test 2 looks only at strictly reflex nodes (earcut's reflex-vertex rule), once test 3 also refuses
 a corner edge that runs along the open diagonal. Why that suffices: let H be the largest distance
@@ -85,7 +85,8 @@ class _Clipper:
             at.setdefault(point[n], []).append(n)
         self.pinched = {pid: ns for pid, ns in at.items() if len(ns) > 1}
         floats = all(type(x) is float for x in xs) and all(type(y) is float for y in ys)
-        self.xy = np.array(points, dtype=np.float64) if floats else None
+        self.row_of = {n: k for k, n in enumerate(nodes)} if floats else None
+        self.xy = np.column_stack([xs, ys]) if floats else None
 
     def update_convexity(self, n):
         point, nxt, prv, points = self.rings.point, self.rings.next, self.rings.prev, self.points
@@ -133,20 +134,20 @@ class _Clipper:
             if x0 <= qx <= x1 and y0 <= qy <= y1:
                 candidates.append(q)
         if len(candidates) >= _BATCH and self.xy is not None:
-            return self._first_inside_batch(candidates, ia, ib, ic)
+            return self._first_inside_batch(candidates, pa, pb, pc)
         for q in candidates:
             pq = points[point[q]]
             if orient2d(pa, pb, pq) >= 0 and orient2d(pb, pc, pq) >= 0 and orient2d(pc, pa, pq) >= 0:
                 return q
         return None
 
-    def _first_inside_batch(self, candidates, ia, ib, ic):
-        """The first candidate node in the closed triangle of points ia, ib, ic (orient2d_batch)."""
-        q = self.xy[[self.rings.point[n] for n in candidates]]
+    def _first_inside_batch(self, candidates, pa, pb, pc):
+        """The first candidate node in the closed triangle pa, pb, pc (one orient2d_batch call each side)."""
+        q = self.xy[[self.row_of[n] for n in candidates]]
         k = len(q)
-        pa = np.broadcast_to(self.xy[ia], (k, 2))
-        pb = np.broadcast_to(self.xy[ib], (k, 2))
-        pc = np.broadcast_to(self.xy[ic], (k, 2))
+        pa = np.broadcast_to(np.array(pa, dtype=np.float64), (k, 2))
+        pb = np.broadcast_to(np.array(pb, dtype=np.float64), (k, 2))
+        pc = np.broadcast_to(np.array(pc, dtype=np.float64), (k, 2))
         inside = ((orient2d_batch(pa, pb, q) >= 0) & (orient2d_batch(pb, pc, q) >= 0)
                   & (orient2d_batch(pc, pa, q) >= 0))
         hits = np.flatnonzero(inside)

@@ -1,4 +1,5 @@
 """The error types of earclip_exact: one base class, narrow subclasses carrying structured data."""
+from predicates import to_float
 
 
 class EarclipError(Exception):
@@ -45,7 +46,7 @@ class InvalidPolygonError(EarclipError, ValueError):
         wx, wy = witness
         super().__init__(
             f"not a well-formed polygon: {reason}; winding number {winding} at the point "
-            f"({wx}, {wy}) (~({float(wx):.17g}, {float(wy):.17g}))"
+            f"({wx}, {wy}) (~({to_float(wx):.17g}, {to_float(wy):.17g}))"
             + (f"; rings {list(self.rings)}" if self.rings else "")
             + (f"; edges (ring, edge) {list(self.edges)[:6]}" if self.edges else ""))
 

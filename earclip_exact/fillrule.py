@@ -291,13 +291,24 @@ def build_fill_boundary(polygon, fill_rule):
     """
     is_filled(0, fill_rule)  # rejects an unknown rule
     points, representative, edges = read_rings_as_given(polygon)
+    return boundary_of_edges(points, representative, edges, len(polygon.xs), fill_rule)
+
+
+def boundary_of_edges(points, representative, edges, n_input, fill_rule):
+    """The oriented boundary of {rule(w)} for directed edges between distinct points.
+
+    ``points`` and ``representative`` describe the input points (representative: the input
+    vertex index of each); ``n_input`` is the number of input vertices. The strict rule uses this
+    (with its rings oriented, and rule "positive") when edges cross at a point where w stays in
+    {0, 1}, a point the region needs as a new vertex.
+    """
     n_input_points = len(points)
     pieces, _ = split_edges(points, edges)
     net = cancel_pieces(pieces)
     left = left_windings(net, points)
     kept = _kept_pieces(net, left, fill_rule)
     points, representative, new_points, kept = _compact(
-        points, representative, n_input_points, len(polygon.xs), kept)
+        points, representative, n_input_points, n_input, kept)
     neighbours = {}
     for a, b in kept:
         neighbours.setdefault(a, []).append(b)

@@ -49,12 +49,12 @@ class Grid:
         self.cells = {}
 
     def column(self, x):
-        i = int((_approx(x) * 0.5 - self.hx0) * self.sx)
-        return 0 if i < 0 else (self.side - 1 if i >= self.side else i)
+        v = (_approx(x) * 0.5 - self.hx0) * self.sx
+        return int(v) if 0 < v < self.side else (0 if not v > 0 else self.side - 1)
 
     def row(self, y):
-        j = int((_approx(y) * 0.5 - self.hy0) * self.sy)
-        return 0 if j < 0 else (self.side - 1 if j >= self.side else j)
+        v = (_approx(y) * 0.5 - self.hy0) * self.sy
+        return int(v) if 0 < v < self.side else (0 if not v > 0 else self.side - 1)
 
     def add_point(self, item, x, y):
         key = self.column(x) * self.side + self.row(y)

@@ -3,8 +3,9 @@
 The region
 ----------
 Orient ring 0 (the outer ring) counter-clockwise and every other ring (a hole) clockwise, by the
-sign of its exact signed area; a ring of zero area contributes nothing. Let B be the 1-chain of
-these directed edges and w(p) its winding number at a point p on no edge. The polygon is well
+sign of its exact signed area; a ring of zero signed area has no orientation and is taken as
+given. Let B be the 1-chain of these directed edges and w(p) its winding number at a point p on
+no edge. The polygon is well
 formed when w is 0 or 1 everywhere; the region is {w = 1}.
 
 Why coverage is decided exactly
@@ -316,7 +317,10 @@ class Validation:
     def run(self):
         if self.fill_rule is None:
             p = self.problem
-            orientations = [sign * (1 if k == 0 else -1) for k, sign in enumerate(ring_orientations(p, p.rings))]
+            # a ring of zero signed area has no orientation: it is taken as given (a degenerate
+            # one cancels on its own; a figure eight with lobes of equal area does not)
+            orientations = [1 if sign == 0 else sign * (1 if k == 0 else -1)
+                            for k, sign in enumerate(ring_orientations(p, p.rings))]
             self.boundary = oriented_boundary_edges(p.rings, orientations)
         else:
             self.boundary = self.filled_region_boundary()
