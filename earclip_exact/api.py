@@ -74,7 +74,8 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
         from .fillrule import build_fill_boundary
         boundary = build_fill_boundary(polygon, fill_rule)
     result = _finish(polygon, boundary)
-    if points is not None and len(points):
+    points = None if points is None else list(points)
+    if points:
         from .refine import insert_points
         return insert_points(result, points)  # inserting ends with a full pass of flips
     if refine:
@@ -130,9 +131,11 @@ def _flat_rings(vertices, holes, dim):
     if len(flat) % dim:
         raise InputError(f"{len(flat)} coordinates is not a multiple of dim={dim}")
     count = len(flat) // dim
-    starts = [0] + [_hole_index(h, count) for h in (holes or [])] + [count]
+    holes = [] if holes is None else list(np.asarray(holes).reshape(-1).tolist()
+                                          if isinstance(holes, np.ndarray) else holes)
+    starts = [0] + [_hole_index(h, count) for h in holes] + [count]
     if any(b < a for a, b in zip(starts, starts[1:])):
-        raise InputError(f"hole indices must increase and lie in [0, {count}]: {list(holes)}")
+        raise InputError(f"hole indices must increase and lie in [0, {count}]: {holes}")
     points = [flat[i * dim:(i + 1) * dim] for i in range(count)]
     return [points[a:b] for a, b in zip(starts, starts[1:])]
 
@@ -158,7 +161,9 @@ def _project_planar(rings):
         normal[1] += (a[2] - b[2]) * (a[0] + b[0])
         normal[2] += (a[0] - b[0]) * (a[1] + b[1])
     drop = max(range(3), key=lambda k: (abs(normal[k]), k == 2))
-    keep = {0: (1, 2), 1: (2, 0), 2: (0, 1)}[drop]  # cyclic order keeps the normal pointing up
+    keep = {0: (1, 2), 1: (2, 0), 2: (0, 1)}[drop]  # cyclic order: seen from +axis, turns are kept
+    if normal[drop] < 0:
+        keep = keep[::-1]  # seen from the normal's side, so that the triangles face the normal
     return [[(p[keep[0]], p[keep[1]]) for p in ring] for ring in rings]
 
 
@@ -206,7 +211,10 @@ def triangulate_float64(vertices, ring_end_indices):
     array = np.asarray(vertices)
     if array.ndim != 2 or array.shape[1] != 2:
         raise InputError(f"vertices must have shape (n, 2), got {array.shape}")
-    ends = [int(e) for e in np.asarray(ring_end_indices).reshape(-1).tolist()]
+    ends = np.asarray(ring_end_indices).reshape(-1)
+    if ends.dtype.kind not in "iu":
+        raise InputError(f"ring end indices must be integers, got {ends.dtype}: {ends.tolist()[:5]}")
+    ends = [int(e) for e in ends.tolist()]
     starts = [0] + ends[:-1]
     if ends and ends[-1] != len(array) or any(b < a for a, b in zip(starts, ends)):
         raise InputError(f"ring end indices must increase and end at {len(array)}: {ends}")

@@ -1,13 +1,14 @@
 """The command line: ``earclip-exact COMMAND ...``; each command lives in its own ``cmd_*`` module.
 
 ``main(argv) -> int`` so that tests call it directly. Exit codes: 0 success or valid, 1 a rejected
-polygon or an invalid triangulation, 2 unusable input or usage. No tracebacks for user errors.
+polygon or an invalid triangulation, 2 unusable input or usage, 3 an internal error (a bug: the
+message asks for the input). No tracebacks for user errors.
 """
 import argparse
 import importlib
 import sys
 
-from .errors import EarclipError, InputError, InvalidPolygonError
+from .errors import EarclipError, InvalidPolygonError, TriangulationDefectError
 
 COMMANDS = ("demo", "triangulate", "validate", "render")
 
@@ -35,14 +36,18 @@ def main(argv=None):
         return 2
     try:
         return args.run(args)
-    except InvalidPolygonError as exc:
+    except (InvalidPolygonError, TriangulationDefectError) as exc:
         print(f"earclip-exact {args.command}: {exc}", file=sys.stderr)
         return 1
-    except (InputError, EarclipError) as exc:
+    except EarclipError as exc:  # InputError and the rest: unusable input
         print(f"earclip-exact {args.command}: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         return 130
+    except AssertionError as exc:  # an internal check failed: a bug, never the input's fault
+        print(f"earclip-exact {args.command}: internal error, please report it with the input: "
+              f"{type(exc).__name__}: {exc}", file=sys.stderr)
+        return 3
 
 
 if __name__ == "__main__":

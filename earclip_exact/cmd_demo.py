@@ -1,7 +1,6 @@
 """``earclip-exact demo``: the predicates and the triangulator at work on embedded examples."""
 import json
 import math
-import sys
 from importlib import resources
 
 from predicates import orient2d
@@ -67,6 +66,3 @@ def run(args):
     print(f"   drawn to {args.svg}")
     return 0 if report.valid and report.conforming else 1
 
-
-if __name__ == "__main__":
-    sys.exit(run(None))

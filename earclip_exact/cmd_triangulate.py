@@ -3,6 +3,7 @@ import sys
 import time
 
 from .errors import InputError
+from .api import FILL_RULES
 from .formats import polygon_from_json, read_json, write_json
 
 
@@ -14,7 +15,7 @@ def add_parser(subparsers):
     p.add_argument("input", help="rings JSON (list of rings of [x, y]) or GeoJSON; '-' for stdin")
     p.add_argument("-o", "--output", default="-", help="where to write the triangles (default stdout)")
     p.add_argument("--svg", help="also draw the result to this SVG file")
-    p.add_argument("--fill-rule", choices=("evenodd", "nonzero", "positive", "negative", "abs_geq_two"),
+    p.add_argument("--fill-rule", choices=FILL_RULES,
                    help="take the rings as given and fill by this rule (crossings allowed)")
     p.add_argument("--refine", action="store_true", help="flip to the constrained Delaunay triangulation")
     p.add_argument("--stats", action="store_true",
@@ -35,8 +36,6 @@ def triangulation_document(result):
 def run(args):
     from .api import triangulate
     polygon = polygon_from_json(read_json(args.input))
-    if isinstance(polygon, dict) and isinstance(polygon.get("rings"), list):
-        polygon = polygon["rings"]
     started = time.perf_counter()
     print(f"triangulating {_vertex_count(polygon)} vertices ...", file=sys.stderr, flush=True)
     result = triangulate(polygon, fill_rule=args.fill_rule)

@@ -52,10 +52,7 @@ def _check_number(value, where):
         raise InputError(f"coordinate {value!r} is not finite", where)
     if kind is int:
         return float(value) if -_FLOAT_INT <= value <= _FLOAT_INT else value
-    if kind is bool or not isinstance(value, numbers.Real):
-        if isinstance(value, np.generic) and np.issubdtype(type(value), np.number) \
-                and not np.issubdtype(type(value), np.complexfloating):
-            return _check_number(value.item() if value.dtype.itemsize <= 8 else Fraction(*value.as_integer_ratio()), where)
+    if kind is bool or isinstance(value, np.bool_) or not isinstance(value, numbers.Real):
         raise InputError(f"coordinate {value!r} is not a real number", where)
     if isinstance(value, numbers.Integral):
         return _check_number(int(value), where)
@@ -86,7 +83,7 @@ def _ring_from_array(array, where, dims):
     if array.dtype.kind in "iu":
         return ([_check_number(v, where) for v in array[:, 0].tolist()],
                 [_check_number(v, where) for v in array[:, 1].tolist()])
-    if array.dtype.kind == "b" or array.dtype.kind not in "Of":
+    if array.dtype.kind not in "Of":
         raise InputError(f"ring coordinates have dtype {array.dtype}; expected real numbers", where)
     xs, ys = [], []
     for i, row in enumerate(array):
@@ -112,7 +109,7 @@ def _ring_from_sequence(ring, where, dims):
 def _read_ring(ring, where, dims):
     if isinstance(ring, np.ndarray):
         return _ring_from_array(ring, where, dims)
-    if isinstance(ring, (str, bytes, dict)) or not hasattr(ring, "__iter__"):
+    if isinstance(ring, (str, bytes, dict, set, frozenset)) or not hasattr(ring, "__iter__"):
         raise InputError(f"a ring must be a sequence of (x, y) points, got {type(ring).__name__}", where)
     ring = list(ring)
     if ring and all(type(p) is list and len(p) == 2 and type(p[0]) is float and type(p[1]) is float
@@ -134,7 +131,10 @@ def _geojson_polygons(obj):
         return None
     kind = obj.get("type")
     if kind == "Feature":
-        return _geojson_polygons(obj.get("geometry"))
+        geometry = obj.get("geometry")
+        if not isinstance(geometry, dict) and not hasattr(geometry, "__geo_interface__"):
+            raise InputError(f"a GeoJSON Feature without a geometry (got {geometry!r})")
+        return _geojson_polygons(geometry)
     coordinates = obj.get("coordinates")
     if kind == "Polygon":
         return [coordinates if coordinates is not None else []]

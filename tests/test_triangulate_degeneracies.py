@@ -6,6 +6,8 @@ import pytest
 
 from earclip_exact import triangulate
 from earclip_exact.errors import InputError, InvalidPolygonError
+from earclip_exact.validate import validate
+from oracle import region_area2, triangles_area2, winding_number
 from test_triangulate_properties import check
 
 SQUARE = [(0, 0), (4, 0), (4, 4), (0, 4)]
@@ -191,3 +193,36 @@ def test_exact_number_types():
     big = 10 ** 30
     check([[(0, 0), (big, 0), (big, big), (0, big)], [(1, 1), (2, 1), (2, 2)]])
     check([[(np.float32(0), np.int64(0)), (np.float64(2), 0), (1, np.int16(2))]])
+
+
+def test_three_edges_crossing_at_one_point_keep_w_in_0_1():
+    # Found by review: the three edges through (1, 1) alternate in and out, so w stays in {0, 1};
+    # the region needs (1, 1) as a corner, which becomes a new vertex.
+    rings = [[(0, 0), (2, 2), (1, 2), (1, 0), (2, 1), (0, 1)]]
+    result = triangulate(rings)
+    assert result.exact_vertices[result.n_input:] == [(1, 1)]
+    report = validate(rings, result.triangles, result.exact_vertices)
+    assert report.valid and report.conforming
+    assert triangles_area2(result.points, result.triangles.tolist()) == region_area2(rings)
+
+
+def test_figure_eight_of_zero_area_is_taken_as_given():
+    # A hole whose two lobes have equal area: no orientation; taken as given, one lobe doubles w.
+    with pytest.raises(InvalidPolygonError) as caught:
+        triangulate([[(0, 0), (10, 0), (10, 10), (0, 10)], [(5, 5), (4, 4), (4, 6), (5, 5), (6, 4), (6, 6)]])
+    assert caught.value.winding == 2
+    assert winding_number(caught.value.witness,
+                          [[(0, 0), (10, 0), (10, 10), (0, 10)], [(5, 5), (4, 4), (4, 6), (5, 5), (6, 4), (6, 6)]]) == 2
+
+
+def test_huge_and_thin_inputs_raise_typed_errors():
+    thin = [(0, 0), (1e10, 0), (1e10, 1e-300), (0, 1e-300)]
+    with pytest.raises(InvalidPolygonError):
+        triangulate({"type": "MultiPolygon", "coordinates": [[thin], [thin]]})
+    big = 10 ** 400
+    with pytest.raises(InvalidPolygonError) as caught:
+        triangulate([[(0, 0), (4 * big, 4 * big), (4 * big, 0), (0, 4 * big)]])
+    assert "inf" in str(caught.value) or "e+" in str(caught.value)
+    result = triangulate({"type": "MultiPolygon", "coordinates": [
+        [[(0, 0), (4, 0), (4, 4), (0, 4)]], [[(big, big), (2 * big, big), (2 * big, 2 * big)]]]})
+    assert len(result.triangles) == 3
