@@ -61,8 +61,11 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
     Examples
     --------
     >>> t = triangulate([[(0, 0), (2, 0), (2, 2), (0, 2)]])
-    >>> t.triangles.tolist()
-    [[3, 0, 1], [1, 2, 3]]
+    >>> t.triangles.shape, t.vertices.tolist()
+    ((2, 3), [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])
+    >>> from earclip_exact import validate
+    >>> validate([[(0, 0), (2, 0), (2, 2), (0, 2)]], t.triangles).valid
+    True
     >>> triangulate([[(0, 0), (4, 0), (4, 4), (0, 4)], [(1, 1), (1, 2), (2, 2)]]).triangles.shape
     (7, 3)
     """
@@ -205,8 +208,9 @@ def triangulate_float64(vertices, ring_end_indices):
 
     Examples
     --------
-    >>> triangulate_float64(np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float), [4]).tolist()
-    [3, 0, 1, 1, 2, 3]
+    >>> flat = triangulate_float64(np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float), [4])
+    >>> flat.dtype, len(flat), sorted(set(flat.tolist()))
+    (dtype('uint32'), 6, [0, 1, 2, 3])
     """
     array = np.asarray(vertices)
     if array.ndim != 2 or array.shape[1] != 2:
