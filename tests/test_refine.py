@@ -158,8 +158,11 @@ def test_refine_on_fill_rule_output_with_rational_crossing_points():
 # ---- the same triangles as Shewchuk's Triangle where there are no ties ------------------------
 
 def triangle_cdt(rings, points=()):
-    """Triangle's constrained Delaunay triangulation ('p') of the rings' points and edges (+ points)."""
-    import triangle
+    """Triangle's constrained Delaunay triangulation ('p') of the rings' points and edges (+ points).
+
+    Triangle is an optional peer (``pip install -e '.[peers]'``): without it these tests skip.
+    """
+    triangle = pytest.importorskip("triangle")
     index, segments = {}, set()
     for ring in rings:
         ids = [index.setdefault(exact(p), len(index)) for p in ring]
