@@ -5,7 +5,8 @@
 Inputs are generated with a fixed seed: random star polygons of 10^3 ... --max-n vertices; a
 square with 10^2 ... 10^4 small square holes; a long comb and a spiral (few ears); a square with
 about n exactly collinear vertices along its edges. Peak memory is tracemalloc's peak of Python
-allocations during triangulate, against the 16 bytes a vertex of float64 input coordinates.
+allocations during a second triangulate call (tracing slows Python down, so the time comes from a
+first, untraced call), against the 16 bytes a vertex of float64 input coordinates.
 """
 import argparse
 import math
@@ -82,10 +83,11 @@ def run_series(name, make, sizes, check):
     for n in sizes:
         rings = make(n)
         count = sum(len(r) for r in rings)
-        tracemalloc.start()
         t0 = time.perf_counter()
         result = triangulate(rings)
         ours = time.perf_counter() - t0
+        tracemalloc.start()  # a second run for memory: tracing slows Python code down
+        triangulate(rings)
         peak = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
         mapbox = mapbox_runner(rings)
