@@ -532,14 +532,20 @@ def build_boundary(polygon):
         sx, sy = pd[0] - pc[0], pd[1] - pc[1]
         t = ((pc[0] - pa[0]) * sy - (pc[1] - pa[1]) * sx) / (rx * sy - ry * sx)
         x = (pa[0] + t * rx, pa[1] + t * ry)
-        if find_witness([x], rings.edges, points) is None:
-            # Three or more edges through one point, alternating in and out: w stays in {0, 1}
-            # there, and the region needs the crossing point as a vertex of its own.
-            from .fillrule import boundary_of_edges
-            return boundary_of_edges(list(points), list(rings.representative), list(rings.edges),
-                                     len(polygon.xs), "positive")
         involved = [origins[k] for k, (p, q) in enumerate(pieces) if {p, q} in ({a, b}, {c, d})]
-        fail("edges cross", [x], involved)
+        if find_witness([x], rings.edges, points) is not None:
+            fail("edges cross", [x], involved)
+        # Three or more edges through one point, alternating in and out: w stays in {0, 1}
+        # there, and the region needs the crossing point as a vertex of its own. The exact
+        # arrangement finds every crossing; any other place where w leaves {0, 1} is reported.
+        from .fillrule import WindingOutOfRange, boundary_of_edges
+        try:
+            return boundary_of_edges(list(points), list(rings.representative), list(rings.edges),
+                                     len(polygon.xs), "positive", strict=True)
+        except WindingOutOfRange as bad:
+            mid = ((Fraction(bad.start[0]) + Fraction(bad.end[0])) / 2,
+                   (Fraction(bad.start[1]) + Fraction(bad.end[1])) / 2)
+            fail("edges cross or overlap", [mid], involved)
     outgoing = {}
     incoming = {}
     for a, b in edges:

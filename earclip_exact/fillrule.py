@@ -294,18 +294,32 @@ def build_fill_boundary(polygon, fill_rule):
     return boundary_of_edges(points, representative, edges, len(polygon.xs), fill_rule)
 
 
-def boundary_of_edges(points, representative, edges, n_input, fill_rule):
+class WindingOutOfRange(Exception):
+    """Raised by ``boundary_of_edges(..., strict=True)``: w leaves {0, 1} beside this piece."""
+
+    def __init__(self, start, end):
+        self.start = start
+        self.end = end
+        super().__init__(f"the winding number leaves {{0, 1}} beside the piece {start} -> {end}")
+
+
+def boundary_of_edges(points, representative, edges, n_input, fill_rule, strict=False):
     """The oriented boundary of {rule(w)} for directed edges between distinct points.
 
     ``points`` and ``representative`` describe the input points (representative: the input
     vertex index of each); ``n_input`` is the number of input vertices. The strict rule uses this
-    (with its rings oriented, and rule "positive") when edges cross at a point where w stays in
-    {0, 1}, a point the region needs as a new vertex.
+    (with its rings oriented, rule "positive" and ``strict=True``) when edges cross at a point
+    where w stays in {0, 1}, a point the region needs as a new vertex; ``strict`` raises
+    WindingOutOfRange where w is anything but 0 or 1 beside a piece.
     """
     n_input_points = len(points)
     pieces, _ = split_edges(points, edges)
     net = cancel_pieces(pieces)
     left = left_windings(net, points)
+    if strict:
+        for (u, v), m in net.items():
+            if left[(u, v)] not in (0, 1) or left[(u, v)] - m not in (0, 1):
+                raise WindingOutOfRange(points[u], points[v])
     kept = _kept_pieces(net, left, fill_rule)
     points, representative, new_points, kept = _compact(
         points, representative, n_input_points, n_input, kept)

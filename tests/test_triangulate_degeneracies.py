@@ -226,3 +226,11 @@ def test_huge_and_thin_inputs_raise_typed_errors():
     result = triangulate({"type": "MultiPolygon", "coordinates": [
         [[(0, 0), (4, 0), (4, 4), (0, 4)]], [[(big, big), (2 * big, big), (2 * big, 2 * big)]]]})
     assert len(result.triangles) == 3
+
+
+def test_pinwheel_crossing_with_an_ill_formed_crossing_elsewhere_is_rejected():
+    rings = [[(0, 0), (2, 2), (1, 2), (1, 0), (2, 1), (0, 1)], [(10, 10), (12, 12), (12, 10), (10, 12)]]
+    with pytest.raises(InvalidPolygonError) as caught:
+        triangulate(rings)
+    assert caught.value.winding not in (0, 1)
+    assert winding_number(caught.value.witness, rings) == caught.value.winding
