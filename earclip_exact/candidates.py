@@ -14,6 +14,26 @@ def _cells(values, low, scale, side):
     return np.clip(cells, 0, side - 1)
 
 
+def _frame(xmin, ymin, xmax, ymax, side):
+    """Halved minima and scales of a side x side grid over a box (a zero or sub-float range: one cell)."""
+    hx0, hy0 = xmin * 0.5, ymin * 0.5
+    width, height = xmax * 0.5 - hx0, ymax * 0.5 - hy0
+    with np.errstate(over="ignore"):
+        sx = side / width if width > 0 else 0.0
+        sy = side / height if height > 0 else 0.0
+    return hx0, hy0, (float(sx) if np.isfinite(sx) else 0.0), (float(sy) if np.isfinite(sy) else 0.0)
+
+
+def _box_cells(boxes, hx0, hy0, sx, sy, side):
+    """First column, first row, rows spanned and cells spanned by each box."""
+    c0 = _cells(boxes[:, 0], hx0, sx, side)
+    c1 = _cells(boxes[:, 2], hx0, sx, side)
+    r0 = _cells(boxes[:, 1], hy0, sy, side)
+    r1 = _cells(boxes[:, 3], hy0, sy, side)
+    rows = r1 - r0 + 1
+    return c0, r0, rows, (c1 - c0 + 1) * rows
+
+
 def iter_box_point_pairs(boxes, xy):
     """The (box index, point index) pairs whose grid cells meet, in chunks of bounded size.
 
@@ -28,23 +48,11 @@ def iter_box_point_pairs(boxes, xy):
     if m == 0 or n == 0:
         return
     side = max(1, int(np.sqrt(n)))
-    hx0, hy0 = xy[:, 0].min() * 0.5, xy[:, 1].min() * 0.5
-    width = xy[:, 0].max() * 0.5 - hx0
-    height = xy[:, 1].max() * 0.5 - hy0
-    with np.errstate(over="ignore"):  # a range below the float range: one column (or row)
-        sx = side / width if width > 0 else 0.0
-        sy = side / height if height > 0 else 0.0
-    sx = float(sx) if np.isfinite(sx) else 0.0
-    sy = float(sy) if np.isfinite(sy) else 0.0
+    hx0, hy0, sx, sy = _frame(xy[:, 0].min(), xy[:, 1].min(), xy[:, 0].max(), xy[:, 1].max(), side)
     point_cell = _cells(xy[:, 0], hx0, sx, side) * side + _cells(xy[:, 1], hy0, sy, side)
     order = np.argsort(point_cell, kind="stable")
     sorted_cells = point_cell[order]
-    c0 = _cells(boxes[:, 0], hx0, sx, side)
-    c1 = _cells(boxes[:, 2], hx0, sx, side)
-    r0 = _cells(boxes[:, 1], hy0, sy, side)
-    r1 = _cells(boxes[:, 3], hy0, sy, side)
-    rows = r1 - r0 + 1
-    counts = (c1 - c0 + 1) * rows
+    c0, r0, rows, counts = _box_cells(boxes, hx0, hy0, sx, sy, side)
     # Boxes go in chunks of about _CHUNK cells, so long edges cost time, never unbounded memory.
     total = np.cumsum(counts)
     start = 0
@@ -75,20 +83,8 @@ def box_box_pairs(boxes, max_per_cell=64):
     if m < 2:
         return empty, empty
     side = max(1, int(np.sqrt(m)))
-    hx0, hy0 = boxes[:, 0].min() * 0.5, boxes[:, 1].min() * 0.5
-    width = boxes[:, 2].max() * 0.5 - hx0
-    height = boxes[:, 3].max() * 0.5 - hy0
-    with np.errstate(over="ignore"):
-        sx = side / width if width > 0 else 0.0
-        sy = side / height if height > 0 else 0.0
-    sx = float(sx) if np.isfinite(sx) else 0.0
-    sy = float(sy) if np.isfinite(sy) else 0.0
-    c0 = _cells(boxes[:, 0], hx0, sx, side)
-    c1 = _cells(boxes[:, 2], hx0, sx, side)
-    r0 = _cells(boxes[:, 1], hy0, sy, side)
-    r1 = _cells(boxes[:, 3], hy0, sy, side)
-    rows = r1 - r0 + 1
-    counts = (c1 - c0 + 1) * rows
+    hx0, hy0, sx, sy = _frame(boxes[:, 0].min(), boxes[:, 1].min(), boxes[:, 2].max(), boxes[:, 3].max(), side)
+    c0, r0, rows, counts = _box_cells(boxes, hx0, hy0, sx, sy, side)
     if counts.sum() > 64 * m:
         return None
     box_of = np.repeat(np.arange(m, dtype=np.int64), counts)
