@@ -75,8 +75,8 @@ def box_box_pairs(boxes, max_per_cell=64):
     """Pairs (i < j) of boxes that share a grid cell, as two int64 arrays; None when too crowded.
 
     The grid has about one cell per box. Returns None when some cell holds more than
-    `max_per_cell` boxes, where pairing by cells stops paying (long edges); callers then use a
-    sweep instead.
+    `max_per_cell` boxes or the pairs would number more than 16 a box, where pairing by cells
+    stops paying (long edges); callers then use a sweep instead.
     """
     m = len(boxes)
     empty = np.zeros(0, dtype=np.int64)
@@ -92,16 +92,14 @@ def box_box_pairs(boxes, max_per_cell=64):
     cell = (c0[box_of] + local // rows[box_of]) * side + r0[box_of] + local % rows[box_of]
     order = np.argsort(cell, kind="stable")
     cell, box_of = cell[order], box_of[order]
+    occupancy = np.unique(cell, return_counts=True)[1]
+    if occupancy.max() > max_per_cell or int((occupancy * (occupancy - 1) // 2).sum()) > 16 * m:
+        return None  # crowded cells: pairs would cost more than a sweep
     firsts, seconds = [], []
-    for d in range(1, max_per_cell + 1):
+    for d in range(1, int(occupancy.max())):
         same = cell[d:] == cell[:-d]
-        if not same.any():
-            break
         firsts.append(box_of[:-d][same])
         seconds.append(box_of[d:][same])
-    else:
-        if len(cell) > max_per_cell and (cell[max_per_cell:] == cell[:-max_per_cell]).any():
-            return None
     if not firsts:
         return empty, empty
     i = np.concatenate(firsts)

@@ -201,7 +201,7 @@ def clip_ring(rings, start, points):
         blocker = clipper.blocker(b)
         if blocker is not None:
             if blocker != b:
-                waiting.setdefault(blocker, []).append(b)
+                waiting.setdefault(blocker, {})[b] = None  # an ordered set: each waits once
             continue
         a, c = prv[b], nxt[b]
         triangles.append((point[a], point[b], point[c]))
