@@ -124,8 +124,8 @@ class _Clipper:
         y1 = max(pa[1], pb[1], pc[1])
         turn = self.turn
         candidates = []
-        for q in self.grid.query_box(x0, y0, x1, y1):
-            if not alive[q] or turn[q] >= 0 or q == a or q == c:
+        for q in self.grid.query_box_kept(x0, y0, x1, y1, lambda q: alive[q] and turn[q] < 0):
+            if q == a or q == c:
                 continue
             iq = point[q]
             if iq == ia or iq == ib or iq == ic:
