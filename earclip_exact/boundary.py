@@ -307,13 +307,19 @@ def split_at_points(edges, points):
     return pieces, origins
 
 
-def _points_inside_edges_batch(edges, points):
-    """{edge index: [point ids in its open interior]} for float points, decided by orient2d_batch."""
+def _float_edges(edges, points):
+    """Float arrays of points, edge ends, edge start and end points, and edge boxes."""
     xy = np.array(points, dtype=np.float64).reshape(-1, 2)
     ends = np.array(edges, dtype=np.int64).reshape(-1, 2)
     pa, pb = xy[ends[:, 0]], xy[ends[:, 1]]
     boxes = np.column_stack([np.minimum(pa[:, 0], pb[:, 0]), np.minimum(pa[:, 1], pb[:, 1]),
                              np.maximum(pa[:, 0], pb[:, 0]), np.maximum(pa[:, 1], pb[:, 1])])
+    return xy, ends, pa, pb, boxes
+
+
+def _points_inside_edges_batch(edges, points):
+    """{edge index: [point ids in its open interior]} for float points, decided by orient2d_batch."""
+    xy, ends, pa, pb, boxes = _float_edges(edges, points)
     inside = {}
     for edge_of, pid in iter_box_point_pairs(boxes, xy):
         keep = (pid != ends[edge_of, 0]) & (pid != ends[edge_of, 1])
@@ -380,11 +386,7 @@ def find_crossing(edges, points):
 
 def _find_crossing_batch(edges, points):
     """find_crossing by grid candidate pairs decided with orient2d_batch; False if too crowded."""
-    xy = np.array(points, dtype=np.float64).reshape(-1, 2)
-    ends = np.array(edges, dtype=np.int64).reshape(-1, 2)
-    pa, pb = xy[ends[:, 0]], xy[ends[:, 1]]
-    boxes = np.column_stack([np.minimum(pa[:, 0], pb[:, 0]), np.minimum(pa[:, 1], pb[:, 1]),
-                             np.maximum(pa[:, 0], pb[:, 0]), np.maximum(pa[:, 1], pb[:, 1])])
+    xy, ends, pa, pb, boxes = _float_edges(edges, points)
     pairs = box_box_pairs(boxes)
     if pairs is None:
         return False

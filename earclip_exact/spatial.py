@@ -78,36 +78,34 @@ class Grid:
                 else:
                     bucket.append(item)
 
+    def _buckets(self, x0, y0, x1, y1):
+        """(key, bucket) for the non-empty cells that the closed box touches."""
+        cells = self.cells
+        side = self.side
+        r0, r1 = self.row(y0), self.row(y1)
+        for i in range(self.column(x0), self.column(x1) + 1):
+            base = i * side
+            for j in range(r0, r1 + 1):
+                bucket = cells.get(base + j)
+                if bucket:
+                    yield base + j, bucket
+
     def query_box(self, x0, y0, x1, y1):
         """Yield the ids stored in cells that the closed box touches (ids in several cells repeat)."""
-        cells = self.cells
-        side = self.side
-        r0, r1 = self.row(y0), self.row(y1)
-        for i in range(self.column(x0), self.column(x1) + 1):
-            base = i * side
-            for j in range(r0, r1 + 1):
-                bucket = cells.get(base + j)
-                if bucket:
-                    yield from bucket
+        for _, bucket in self._buckets(x0, y0, x1, y1):
+            yield from bucket
 
     def query_box_kept(self, x0, y0, x1, y1, keep):
-        """Like query_box, but drops for good the ids for which keep(id) is false (no repeats
-        within a cell): for sets that only shrink, such as an ear clipper's reflex nodes."""
-        cells = self.cells
-        side = self.side
-        r0, r1 = self.row(y0), self.row(y1)
-        for i in range(self.column(x0), self.column(x1) + 1):
-            base = i * side
-            for j in range(r0, r1 + 1):
-                bucket = cells.get(base + j)
-                if bucket:
-                    kept = [q for q in bucket if keep(q)]
-                    if len(kept) != len(bucket):
-                        if kept:
-                            cells[base + j] = kept
-                        else:
-                            del cells[base + j]
-                    yield from kept
+        """Like query_box, but drops for good the ids for which keep(id) is false: for sets that
+        only shrink, such as an ear clipper's reflex nodes."""
+        for key, bucket in self._buckets(x0, y0, x1, y1):  # looks cells up by key: safe to edit
+            kept = [q for q in bucket if keep(q)]
+            if len(kept) != len(bucket):
+                if kept:
+                    self.cells[key] = kept
+                else:
+                    del self.cells[key]
+            yield from kept
 
     def column_bucket_lists(self, row, first_column, last_column):
         """The non-empty buckets of one row, from first_column down to last_column (descending)."""
