@@ -10,27 +10,17 @@ import argparse
 import json
 import math
 import random
-import statistics
-import time
+import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from common import median_time  # noqa: E402
 
 from earclip_exact.arrangement import split_edges
 from earclip_exact.fillrule import build_fill_boundary, read_rings_as_given
 from earclip_exact.inputs import read_polygon
 
 FIXTURES = Path(__file__).resolve().parent.parent / "tests" / "data" / "earcut"
-
-
-def best_time(fn, repeat=3, budget=5.0):
-    """Median wall time of fn() over up to `repeat` runs (one run when it exceeds the budget)."""
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-        if sum(times) > budget:
-            break
-    return statistics.median(times)
 
 
 def noisy_circle(n, seed, wiggle=1.5):
@@ -77,11 +67,11 @@ def shapely_node(rings):
 def measure(name, rings, boundary=True):
     n = sum(map(len, rings))
     run, _ = split_step(rings)
-    t_split = best_time(run)
+    t_split = median_time(run, repeat=3, budget=5.0)
     k = crossings_of(rings)
-    t_boundary = best_time(lambda: build_fill_boundary(read_polygon(rings), "nonzero")) if boundary else float("nan")
+    t_boundary = median_time(lambda: build_fill_boundary(read_polygon(rings), "nonzero"), repeat=3, budget=5.0) if boundary else float("nan")
     peer = shapely_node(rings)
-    t_peer = best_time(peer) if peer is not None else float("nan")
+    t_peer = median_time(peer, repeat=3, budget=5.0) if peer is not None else float("nan")
     print(f"{name:28s} {n:8d} {k:9d} {t_split:10.3f} {t_boundary:10.3f} {t_peer:10.4f} "
           f"{t_split / t_peer if t_peer == t_peer and t_peer > 0 else float('nan'):9.1f}", flush=True)
     return n, k, t_split
@@ -105,14 +95,14 @@ def main(argv=None):
                 n, k, t = measure(path.stem, rings)
             else:
                 run, _ = split_step(rings)
-                n, t = sum(map(len, rings)), best_time(run)
+                n, t = sum(map(len, rings)), median_time(run, repeat=3, budget=5.0)
             total_split += t
             total_n += n
         print(f"{'all earcut fixtures (split)':28s} {total_n:8d} {'':9s} {total_split:10.3f}")
     for n in args.sizes:
-        measure(f"noisy circle", noisy_circle(n, seed=n), boundary=n <= 10 ** 5)
+        measure("noisy circle", noisy_circle(n, seed=n), boundary=n <= 10 ** 5)
     for n in args.long:
-        measure(f"random points (long edges)", random_points_ring(n, seed=n), boundary=False)
+        measure("random points (long edges)", random_points_ring(n, seed=n), boundary=False)
     return 0
 
 

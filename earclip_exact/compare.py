@@ -51,7 +51,7 @@ def run_triangle(rings):
     """
     import numpy as np
     import triangle
-    index, vertices, segments, holes = {}, [], set(), []
+    index, segments, holes = {}, set(), []
     for k, ring in enumerate(rings):
         ids = [index.setdefault((float(x), float(y)), len(index)) for x, y in ring]
         for a, b in zip(ids, ids[1:] + ids[:1]):

@@ -83,7 +83,7 @@ def render_svg(rings, triangles=None, report=None, *, vertices=None, width=800, 
     head = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{frame.width}" '
             f'height="{frame.height + legend_height(used)}" viewBox="0 0 {frame.width} '
             f'{frame.height + legend_height(used)}" font-family="sans-serif" font-size="12">',
-            f'<rect width="100%" height="100%" fill="white"/>']
+            '<rect width="100%" height="100%" fill="white"/>']
     if title:
         head.append(f'<text x="8" y="16" font-size="14">{escape(title)}</text>')
     if report is not None:
