@@ -99,7 +99,7 @@ def _float_incircle_exact(ax, ay, bx, by, cx, cy, dx, dy):
     return POSITIVE if det > 0 else (NEGATIVE if det < 0 else ZERO)
 
 
-def orient2d(a, b, c):
+def _orient2d_python(a, b, c):
     """POSITIVE when a, b, c turn counter-clockwise (y up), NEGATIVE when clockwise, ZERO when collinear.
 
     Parameters
@@ -150,7 +150,7 @@ def orient2d(a, b, c):
     return orient2d_exact(point_to_exact(a, "a"), point_to_exact(b, "b"), point_to_exact(c, "c"))
 
 
-def incircle(a, b, c, d):
+def _incircle_python(a, b, c, d):
     """POSITIVE when d lies strictly inside the circle through a, b, c (given counter-clockwise).
 
     NEGATIVE when d lies strictly outside, ZERO when the four points are cocircular (also when a, b,
@@ -227,5 +227,11 @@ def incircle(a, b, c, d):
     return incircle_exact(point_to_exact(a, "a"), point_to_exact(b, "b"),
                           point_to_exact(c, "c"), point_to_exact(d, "d"))
 
+
+# The public names are the compiled functions: Python floats in Shewchuk's safe domain are decided
+# there (predicates/csrc/shewchuk.hpp), everything else comes back to the exact Python code above.
+from ._cpredicates import _setup, incircle, orient2d  # noqa: E402
+
+_setup(NEGATIVE, ZERO, POSITIVE, _orient2d_python, _incircle_python)
 
 __all__ = ["orient2d", "incircle", "ccwerrboundA", "iccerrboundA", "epsilon"]
