@@ -7,6 +7,7 @@ Environment switches (for development and CI, not for users):
 """
 import os
 import sys
+from pathlib import Path
 
 from setuptools import Extension, setup
 
@@ -35,6 +36,9 @@ def extension(name, sources, depends=()):
 EXTENSIONS = [
     extension("predicates._cpredicates", ["predicates/csrc/_cpredicates.cpp"],
               ["predicates/csrc/shewchuk.hpp"]),
+    extension("earclip_exact.triangulator._core", ["earclip_exact/triangulator/csrc/_core.cpp"],
+              ["predicates/csrc/shewchuk.hpp"]
+              + sorted(str(p) for p in Path("earclip_exact/triangulator/csrc").glob("*.hpp"))),
 ]
 
 setup(ext_modules=EXTENSIONS)

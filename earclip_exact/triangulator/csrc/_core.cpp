@@ -1,0 +1,344 @@
+// earclip_exact.triangulator._core: the binding of the compiled triangulator.
+//
+// Thin on purpose: it reads buffers (numpy arrays) once, checks every index that comes from
+// input, releases the GIL around work on FloatPoints, and turns the core's CoreFailure into a
+// plain (status, where, message) tuple that the Python glue (triangulator/core.py) turns into
+// the project's typed errors. Nothing here decides geometry.
+//
+// Return convention of the work functions: on success a bytes object holding int64 triples (the
+// triangles); on a CoreFailure a tuple (status, where, message); on a Python exception raised by
+// an exact callback (or a bad argument), NULL with the exception set.
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "loops.hpp"
+#include "points.hpp"
+#include "refine.hpp"
+
+namespace {
+
+using eec::Index;
+
+constexpr std::int64_t max_points = std::numeric_limits<Index>::max() / 4;
+
+// A read-only C-contiguous buffer of one element type, released on scope exit.
+struct Buffer {
+    Py_buffer view{};
+    bool held = false;
+    ~Buffer() {
+        if (held) PyBuffer_Release(&view);
+    }
+    // kind: 'd' float64, 'q' int64, 'B' uint8. False with an exception set on mismatch.
+    bool read(PyObject* obj, char kind, const char* name) {
+        if (PyObject_GetBuffer(obj, &view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) != 0) return false;
+        held = true;
+        const char* f = view.format ? view.format : "B";
+        if (*f == '<' || *f == '=' || *f == '@') ++f;
+        bool ok = false;
+        if (kind == 'd') ok = (std::strcmp(f, "d") == 0 && view.itemsize == 8);
+        if (kind == 'q')
+            ok = ((std::strcmp(f, "q") == 0 || std::strcmp(f, "l") == 0) && view.itemsize == 8);
+        if (kind == 'B') ok = ((std::strcmp(f, "B") == 0 || std::strcmp(f, "?") == 0) && view.itemsize == 1);
+        if (!ok) {
+            PyErr_Format(PyExc_TypeError, "%s: expected a contiguous buffer of %s, got format '%s'",
+                         name, kind == 'd' ? "float64" : (kind == 'q' ? "int64" : "uint8"), f);
+            return false;
+        }
+        return true;
+    }
+    Py_ssize_t count() const { return view.len / view.itemsize; }
+    const double* doubles() const { return static_cast<const double*>(view.buf); }
+    const std::int64_t* int64s() const { return static_cast<const std::int64_t*>(view.buf); }
+    const std::uint8_t* bytes() const { return static_cast<const std::uint8_t*>(view.buf); }
+};
+
+// The exact predicates of ExactPoints, answered by two Python callables f(a, b, c) and
+// g(a, b, c, d) on point ids (the GIL is held throughout).
+class PythonOracle final : public eec::Oracle {
+   public:
+    PythonOracle(PyObject* orient, PyObject* incircle) : orient_(orient), incircle_(incircle) {}
+    int orient(Index a, Index b, Index c) override { return call(orient_, {a, b, c}); }
+    int incircle(Index a, Index b, Index c, Index d) override {
+        return call(incircle_, {a, b, c, d});
+    }
+
+   private:
+    int call(PyObject* f, std::initializer_list<Index> ids) {
+        PyObject* args[4] = {nullptr, nullptr, nullptr, nullptr};
+        size_t n = 0;
+        for (Index i : ids) {
+            args[n] = PyLong_FromLong(i);
+            if (!args[n]) break;
+            ++n;
+        }
+        PyObject* r = (n == ids.size()) ? PyObject_Vectorcall(f, args, n, nullptr) : nullptr;
+        for (size_t k = 0; k < n; ++k) Py_DECREF(args[k]);
+        if (!r) eec::fail(eec::CALLBACK_ERROR, {}, "an exact predicate callback raised");
+        long s = PyLong_AsLong(r);
+        Py_DECREF(r);
+        if (s == -1 && PyErr_Occurred()) eec::fail(eec::CALLBACK_ERROR, {}, "callback result");
+        return (s > 0) - (s < 0);
+    }
+    PyObject* orient_;
+    PyObject* incircle_;
+};
+
+PyObject* triangles_to_bytes(const std::vector<eec::Triangle>& tris) {
+    PyObject* out = PyBytes_FromStringAndSize(nullptr, static_cast<Py_ssize_t>(tris.size()) * 24);
+    if (!out) return nullptr;
+    auto* dst = reinterpret_cast<std::int64_t*>(PyBytes_AS_STRING(out));
+    for (size_t k = 0; k < tris.size(); ++k) {
+        dst[3 * k] = tris[k].a;
+        dst[3 * k + 1] = tris[k].b;
+        dst[3 * k + 2] = tris[k].c;
+    }
+    return out;
+}
+
+PyObject* failure_tuple(const eec::CoreFailure& f) {
+    PyObject* where = PyTuple_New(static_cast<Py_ssize_t>(f.where.size()));
+    if (!where) return nullptr;
+    for (size_t k = 0; k < f.where.size(); ++k) {
+        PyObject* v = PyLong_FromLongLong(f.where[k]);
+        if (!v) {
+            Py_DECREF(where);
+            return nullptr;
+        }
+        PyTuple_SET_ITEM(where, static_cast<Py_ssize_t>(k), v);
+    }
+    return Py_BuildValue("(iNs)", static_cast<int>(f.status), where, f.what ? f.what : "");
+}
+
+// Runs work() (GIL released when release is true), catching everything the core may throw.
+// Returns the triangles as bytes, a failure tuple, or NULL with an exception set.
+template <class Work>
+PyObject* run(bool release, Work work) {
+    std::vector<eec::Triangle> tris;
+    eec::CoreFailure failure{eec::OK, {}, nullptr};
+    bool no_memory = false;
+    std::string internal;
+    PyThreadState* saved = release ? PyEval_SaveThread() : nullptr;
+    try {
+        work(tris);
+    } catch (const eec::CoreFailure& f) {
+        failure = f;
+    } catch (const std::bad_alloc&) {
+        no_memory = true;
+    } catch (const std::exception& e) {
+        internal = e.what();
+        failure = eec::CoreFailure{eec::INTERNAL, {}, nullptr};
+    }
+    if (saved) PyEval_RestoreThread(saved);
+    if (no_memory) return PyErr_NoMemory();
+    if (failure.status == eec::CALLBACK_ERROR) {
+        if (!PyErr_Occurred()) PyErr_SetString(PyExc_RuntimeError, "exact callback failed");
+        return nullptr;
+    }
+    if (failure.status != eec::OK) {
+        if (!internal.empty()) {
+            eec::CoreFailure f{eec::INTERNAL, {}, internal.c_str()};
+            return failure_tuple(f);
+        }
+        return failure_tuple(failure);
+    }
+    return triangles_to_bytes(tris);
+}
+
+bool check_points(const Buffer& xy, Index& n) {
+    if (xy.count() % 2) {
+        PyErr_SetString(PyExc_ValueError, "points: expected an (n, 2) array");
+        return false;
+    }
+    std::int64_t count = xy.count() / 2;
+    if (count > max_points) {
+        PyErr_Format(PyExc_ValueError, "too many points for the core (%lld > %lld)",
+                     static_cast<long long>(count), static_cast<long long>(max_points));
+        return false;
+    }
+    n = static_cast<Index>(count);
+    return true;
+}
+
+// Every coordinate of a FloatPoints set must be in the safe domain (shewchuk.hpp).
+bool check_safe_domain(const Buffer& xy) {
+    const double* v = xy.doubles();
+    for (Py_ssize_t k = 0; k < xy.count(); ++k) {
+        if (!shewchuk::in_safe_domain(v[k])) {
+            PyErr_Format(PyExc_ValueError,
+                         "coordinate %zd is outside the float core's safe domain; use the exact path",
+                         k);
+            return false;
+        }
+    }
+    return true;
+}
+
+// Loops as (point ids, offsets), every id checked against n and the offsets against the ids.
+bool read_loops(PyObject* ids_obj, PyObject* offsets_obj, Index n, std::vector<Index>& ids,
+                std::vector<std::int64_t>& offsets) {
+    Buffer ib, ob;
+    if (!ib.read(ids_obj, 'q', "loop_points") || !ob.read(offsets_obj, 'q', "loop_offsets"))
+        return false;
+    const std::int64_t* iv = ib.int64s();
+    const std::int64_t* ov = ob.int64s();
+    if (ob.count() < 1 || ov[0] != 0 || ov[ob.count() - 1] != ib.count()) {
+        PyErr_SetString(PyExc_ValueError, "loop_offsets must start at 0 and end at len(loop_points)");
+        return false;
+    }
+    for (Py_ssize_t k = 1; k < ob.count(); ++k) {
+        if (ov[k] < ov[k - 1]) {
+            PyErr_SetString(PyExc_ValueError, "loop_offsets must not decrease");
+            return false;
+        }
+    }
+    ids.resize(static_cast<size_t>(ib.count()));
+    for (Py_ssize_t k = 0; k < ib.count(); ++k) {
+        if (iv[k] < 0 || iv[k] >= n) {
+            PyErr_Format(PyExc_IndexError, "loop point %zd: id %lld not in [0, %d)", k,
+                         static_cast<long long>(iv[k]), static_cast<int>(n));
+            return false;
+        }
+        ids[static_cast<size_t>(k)] = static_cast<Index>(iv[k]);
+    }
+    offsets.assign(ov, ov + ob.count());
+    return true;
+}
+
+bool read_triangles(PyObject* obj, Index n, std::vector<eec::Triangle>& tris) {
+    Buffer tb;
+    if (!tb.read(obj, 'q', "triangles")) return false;
+    if (tb.count() % 3) {
+        PyErr_SetString(PyExc_ValueError, "triangles: expected an (m, 3) array");
+        return false;
+    }
+    const std::int64_t* v = tb.int64s();
+    tris.resize(static_cast<size_t>(tb.count() / 3));
+    for (Py_ssize_t k = 0; k < tb.count(); ++k) {
+        if (v[k] < 0 || v[k] >= n) {
+            PyErr_Format(PyExc_IndexError, "triangle corner %zd: id %lld not in [0, %d)", k,
+                         static_cast<long long>(v[k]), static_cast<int>(n));
+            return false;
+        }
+    }
+    for (size_t t = 0; t < tris.size(); ++t)
+        tris[t] = {static_cast<Index>(v[3 * t]), static_cast<Index>(v[3 * t + 1]),
+                   static_cast<Index>(v[3 * t + 2])};
+    return true;
+}
+
+// Exact point sets: approximations (n, 2) float64 and ranks (n, 2) int64 of the same n.
+bool read_exact(PyObject* approx_obj, PyObject* rank_obj, Buffer& ab, Buffer& rb, Index& n) {
+    if (!ab.read(approx_obj, 'd', "approx") || !rb.read(rank_obj, 'q', "ranks")) return false;
+    if (!check_points(ab, n)) return false;
+    if (rb.count() != ab.count()) {
+        PyErr_SetString(PyExc_ValueError, "approx and ranks must have the same shape");
+        return false;
+    }
+    return true;
+}
+
+// triangulate_loops_f64(xy, loop_points, loop_offsets)
+PyObject* triangulate_loops_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "triangulate_loops_f64(xy, loop_points, loop_offsets)");
+        return nullptr;
+    }
+    Buffer xy;
+    Index n;
+    std::vector<Index> ids;
+    std::vector<std::int64_t> offsets;
+    if (!xy.read(args[0], 'd', "xy") || !check_points(xy, n) || !check_safe_domain(xy) ||
+        !read_loops(args[1], args[2], n, ids, offsets))
+        return nullptr;
+    eec::FloatPoints pts(xy.doubles(), n);
+    return run(true, [&](std::vector<eec::Triangle>& out) {
+        out = eec::triangulate_loops(pts, ids, offsets);
+    });
+}
+
+// triangulate_loops_exact(approx, ranks, loop_points, loop_offsets, orient_cb, incircle_cb)
+PyObject* triangulate_loops_exact(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 6) {
+        PyErr_SetString(PyExc_TypeError,
+                        "triangulate_loops_exact(approx, ranks, loop_points, loop_offsets, orient, incircle)");
+        return nullptr;
+    }
+    Buffer ab, rb;
+    Index n;
+    std::vector<Index> ids;
+    std::vector<std::int64_t> offsets;
+    if (!read_exact(args[0], args[1], ab, rb, n) || !read_loops(args[2], args[3], n, ids, offsets))
+        return nullptr;
+    PythonOracle oracle(args[4], args[5]);
+    eec::ExactPoints pts(ab.doubles(), rb.int64s(), n, &oracle);
+    return run(false, [&](std::vector<eec::Triangle>& out) {
+        out = eec::triangulate_loops(pts, ids, offsets);
+    });
+}
+
+// refine_f64(xy, triangles)
+PyObject* refine_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 2) {
+        PyErr_SetString(PyExc_TypeError, "refine_f64(xy, triangles)");
+        return nullptr;
+    }
+    Buffer xy;
+    Index n;
+    std::vector<eec::Triangle> tris;
+    if (!xy.read(args[0], 'd', "xy") || !check_points(xy, n) || !check_safe_domain(xy) ||
+        !read_triangles(args[1], n, tris))
+        return nullptr;
+    eec::FloatPoints pts(xy.doubles(), n);
+    return run(true, [&](std::vector<eec::Triangle>& out) {
+        eec::refine(pts, tris);
+        out.swap(tris);
+    });
+}
+
+// refine_exact(approx, ranks, triangles, orient_cb, incircle_cb)
+PyObject* refine_exact(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 5) {
+        PyErr_SetString(PyExc_TypeError, "refine_exact(approx, ranks, triangles, orient, incircle)");
+        return nullptr;
+    }
+    Buffer ab, rb;
+    Index n;
+    std::vector<eec::Triangle> tris;
+    if (!read_exact(args[0], args[1], ab, rb, n) || !read_triangles(args[2], n, tris))
+        return nullptr;
+    PythonOracle oracle(args[3], args[4]);
+    eec::ExactPoints pts(ab.doubles(), rb.int64s(), n, &oracle);
+    return run(false, [&](std::vector<eec::Triangle>& out) {
+        eec::refine(pts, tris);
+        out.swap(tris);
+    });
+}
+
+#define FASTCALL(f) reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)(void)>(f))
+
+PyMethodDef methods[] = {
+    {"triangulate_loops_f64", FASTCALL(triangulate_loops_f64), METH_FASTCALL,
+     "triangulate_loops_f64(xy, loop_points, loop_offsets) -> bytes | (status, where, message)"},
+    {"triangulate_loops_exact", FASTCALL(triangulate_loops_exact), METH_FASTCALL,
+     "triangulate_loops_exact(approx, ranks, loop_points, loop_offsets, orient, incircle)"},
+    {"refine_f64", FASTCALL(refine_f64), METH_FASTCALL,
+     "refine_f64(xy, triangles) -> bytes | (status, where, message)"},
+    {"refine_exact", FASTCALL(refine_exact), METH_FASTCALL,
+     "refine_exact(approx, ranks, triangles, orient, incircle)"},
+    {nullptr, nullptr, 0, nullptr}};
+
+PyModuleDef module_def = {PyModuleDef_HEAD_INIT, "_core",
+                          "The compiled triangulator core (see earclip_exact/triangulator/core.py).",
+                          0, methods, nullptr, nullptr, nullptr, nullptr};
+
+}  // namespace
+
+PyMODINIT_FUNC PyInit__core(void) { return PyModule_Create(&module_def); }
