@@ -32,6 +32,12 @@ class PolygonInput:
         self.ring_starts = ring_starts
         self.is_outer = is_outer
 
+    def float_xy(self):
+        """The (n, 2) float64 coordinates when every one is a Python float in the core's safe
+        domain (0 or magnitude in [2^-200, 2^200]); None when the exact path is needed."""
+        from .triangulator.core import float_points
+        return float_points(self.xs, self.ys)
+
     @property
     def ring_count(self):
         return len(self.ring_starts) - 1

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "boundary.hpp"
 #include "loops.hpp"
 #include "points.hpp"
 #include "refine.hpp"
@@ -117,17 +118,17 @@ PyObject* failure_tuple(const eec::CoreFailure& f) {
     return Py_BuildValue("(iNs)", static_cast<int>(f.status), where, f.what ? f.what : "");
 }
 
-// Runs work() (GIL released when release is true), catching everything the core may throw.
-// Returns the triangles as bytes, a failure tuple, or NULL with an exception set.
-template <class Work>
-PyObject* run(bool release, Work work) {
-    std::vector<eec::Triangle> tris;
+// Runs work() (GIL released when release is true), catching everything the core may throw, then
+// finish() builds the Python result with the GIL held. Returns that result, a failure tuple, or
+// NULL with an exception set.
+template <class Work, class Finish>
+PyObject* run(bool release, Work work, Finish finish) {
     eec::CoreFailure failure{eec::OK, {}, nullptr};
     bool no_memory = false;
     std::string internal;
     PyThreadState* saved = release ? PyEval_SaveThread() : nullptr;
     try {
-        work(tris);
+        work();
     } catch (const eec::CoreFailure& f) {
         failure = f;
     } catch (const std::bad_alloc&) {
@@ -149,7 +150,29 @@ PyObject* run(bool release, Work work) {
         }
         return failure_tuple(failure);
     }
-    return triangles_to_bytes(tris);
+    return finish();
+}
+
+template <class Work>
+PyObject* run_triangles(bool release, Work work) {
+    std::vector<eec::Triangle> tris;
+    return run(release, [&] { work(tris); }, [&] { return triangles_to_bytes(tris); });
+}
+
+PyObject* int64_bytes(const std::int64_t* v, size_t n) {
+    return PyBytes_FromStringAndSize(reinterpret_cast<const char*>(v),
+                                     static_cast<Py_ssize_t>(n * sizeof(std::int64_t)));
+}
+
+PyObject* loops_to_tuple(const eec::BoundaryLoops& loops) {
+    std::vector<std::int64_t> ids(loops.points.begin(), loops.points.end());
+    PyObject* a = int64_bytes(ids.data(), ids.size());
+    PyObject* b = a ? int64_bytes(loops.offsets.data(), loops.offsets.size()) : nullptr;
+    if (!b) {
+        Py_XDECREF(a);
+        return nullptr;
+    }
+    return Py_BuildValue("(NN)", a, b);
 }
 
 bool check_points(const Buffer& xy, Index& n) {
@@ -259,7 +282,7 @@ PyObject* triangulate_loops_f64(PyObject*, PyObject* const* args, Py_ssize_t nar
         !read_loops(args[1], args[2], n, ids, offsets))
         return nullptr;
     eec::FloatPoints pts(xy.doubles(), n);
-    return run(true, [&](std::vector<eec::Triangle>& out) {
+    return run_triangles(true, [&](std::vector<eec::Triangle>& out) {
         out = eec::triangulate_loops(pts, ids, offsets);
     });
 }
@@ -279,7 +302,7 @@ PyObject* triangulate_loops_exact(PyObject*, PyObject* const* args, Py_ssize_t n
         return nullptr;
     PythonOracle oracle(args[4], args[5]);
     eec::ExactPoints pts(ab.doubles(), rb.int64s(), n, &oracle);
-    return run(false, [&](std::vector<eec::Triangle>& out) {
+    return run_triangles(false, [&](std::vector<eec::Triangle>& out) {
         out = eec::triangulate_loops(pts, ids, offsets);
     });
 }
@@ -297,7 +320,7 @@ PyObject* refine_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
         !read_triangles(args[1], n, tris))
         return nullptr;
     eec::FloatPoints pts(xy.doubles(), n);
-    return run(true, [&](std::vector<eec::Triangle>& out) {
+    return run_triangles(true, [&](std::vector<eec::Triangle>& out) {
         eec::refine(pts, tris);
         out.swap(tris);
     });
@@ -316,10 +339,127 @@ PyObject* refine_exact(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
         return nullptr;
     PythonOracle oracle(args[3], args[4]);
     eec::ExactPoints pts(ab.doubles(), rb.int64s(), n, &oracle);
-    return run(false, [&](std::vector<eec::Triangle>& out) {
+    return run_triangles(false, [&](std::vector<eec::Triangle>& out) {
         eec::refine(pts, tris);
         out.swap(tris);
     });
+}
+
+// Rings: ring_starts (R + 1) int64 increasing from 0 to n, is_outer (R) uint8, optional area
+// signs (R) int8 given as int64 (exact path only; the float path computes them).
+struct Rings {
+    Buffer starts, outer;
+    std::vector<std::int8_t> signs;
+    eec::RingInput input{};
+    bool read(PyObject* starts_obj, PyObject* outer_obj, PyObject* signs_obj, Index n) {
+        if (!starts.read(starts_obj, 'q', "ring_starts") || !outer.read(outer_obj, 'B', "is_outer"))
+            return false;
+        const std::int64_t* s = starts.int64s();
+        Py_ssize_t r = starts.count() - 1;
+        if (r < 0 || s[0] != 0 || s[r] != n || outer.count() != r) {
+            PyErr_SetString(PyExc_ValueError,
+                            "ring_starts must run from 0 to n with one is_outer flag per ring");
+            return false;
+        }
+        for (Py_ssize_t k = 1; k <= r; ++k) {
+            if (s[k] < s[k - 1]) {
+                PyErr_SetString(PyExc_ValueError, "ring_starts must not decrease");
+                return false;
+            }
+        }
+        if (signs_obj && signs_obj != Py_None) {
+            Buffer sb;
+            if (!sb.read(signs_obj, 'q', "area_signs")) return false;
+            if (sb.count() != r) {
+                PyErr_SetString(PyExc_ValueError, "one area sign per ring");
+                return false;
+            }
+            signs.resize(static_cast<size_t>(r));
+            for (Py_ssize_t k = 0; k < r; ++k) {
+                std::int64_t v = sb.int64s()[k];
+                signs[static_cast<size_t>(k)] = static_cast<std::int8_t>((v > 0) - (v < 0));
+            }
+        }
+        input = eec::RingInput{s, static_cast<Index>(r), outer.bytes(),
+                               signs.empty() ? nullptr : signs.data()};
+        return true;
+    }
+};
+
+// boundary_f64(xy, ring_starts, is_outer) -> (loop_points, loop_offsets) as int64 bytes
+PyObject* boundary_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "boundary_f64(xy, ring_starts, is_outer)");
+        return nullptr;
+    }
+    Buffer xy;
+    Index n;
+    Rings rings;
+    if (!xy.read(args[0], 'd', "xy") || !check_points(xy, n) || !check_safe_domain(xy) ||
+        !rings.read(args[1], args[2], nullptr, n))
+        return nullptr;
+    eec::FloatPoints pts(xy.doubles(), n);
+    eec::BoundaryLoops loops;
+    return run(true, [&] { loops = eec::build_boundary(pts, rings.input); },
+               [&] { return loops_to_tuple(loops); });
+}
+
+// triangulate_f64(xy, ring_starts, is_outer): the whole strict pipeline on float64 points
+PyObject* triangulate_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError, "triangulate_f64(xy, ring_starts, is_outer)");
+        return nullptr;
+    }
+    Buffer xy;
+    Index n;
+    Rings rings;
+    if (!xy.read(args[0], 'd', "xy") || !check_points(xy, n) || !check_safe_domain(xy) ||
+        !rings.read(args[1], args[2], nullptr, n))
+        return nullptr;
+    eec::FloatPoints pts(xy.doubles(), n);
+    return run_triangles(true, [&](std::vector<eec::Triangle>& out) {
+        eec::BoundaryLoops loops = eec::build_boundary(pts, rings.input);
+        out = eec::triangulate_loops(pts, loops.points, loops.offsets);
+    });
+}
+
+// triangulate_exact(approx, ranks, ring_starts, is_outer, area_signs, orient_cb, incircle_cb)
+PyObject* triangulate_exact(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 7) {
+        PyErr_SetString(PyExc_TypeError,
+                        "triangulate_exact(approx, ranks, ring_starts, is_outer, area_signs, orient, incircle)");
+        return nullptr;
+    }
+    Buffer ab, rb;
+    Index n;
+    Rings rings;
+    if (!read_exact(args[0], args[1], ab, rb, n) || !rings.read(args[2], args[3], args[4], n))
+        return nullptr;
+    PythonOracle oracle(args[5], args[6]);
+    eec::ExactPoints pts(ab.doubles(), rb.int64s(), n, &oracle);
+    return run_triangles(false, [&](std::vector<eec::Triangle>& out) {
+        eec::BoundaryLoops loops = eec::build_boundary(pts, rings.input);
+        out = eec::triangulate_loops(pts, loops.points, loops.offsets);
+    });
+}
+
+// boundary_exact(approx, ranks, ring_starts, is_outer, area_signs, orient_cb, incircle_cb)
+PyObject* boundary_exact(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 7) {
+        PyErr_SetString(PyExc_TypeError,
+                        "boundary_exact(approx, ranks, ring_starts, is_outer, area_signs, orient, incircle)");
+        return nullptr;
+    }
+    Buffer ab, rb;
+    Index n;
+    Rings rings;
+    if (!read_exact(args[0], args[1], ab, rb, n) || !rings.read(args[2], args[3], args[4], n))
+        return nullptr;
+    PythonOracle oracle(args[5], args[6]);
+    eec::ExactPoints pts(ab.doubles(), rb.int64s(), n, &oracle);
+    eec::BoundaryLoops loops;
+    return run(false, [&] { loops = eec::build_boundary(pts, rings.input); },
+               [&] { return loops_to_tuple(loops); });
 }
 
 #define FASTCALL(f) reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)(void)>(f))
@@ -333,6 +473,14 @@ PyMethodDef methods[] = {
      "refine_f64(xy, triangles) -> bytes | (status, where, message)"},
     {"refine_exact", FASTCALL(refine_exact), METH_FASTCALL,
      "refine_exact(approx, ranks, triangles, orient, incircle)"},
+    {"boundary_f64", FASTCALL(boundary_f64), METH_FASTCALL,
+     "boundary_f64(xy, ring_starts, is_outer) -> (loop_points, loop_offsets) | (status, where, message)"},
+    {"boundary_exact", FASTCALL(boundary_exact), METH_FASTCALL,
+     "boundary_exact(approx, ranks, ring_starts, is_outer, area_signs, orient, incircle)"},
+    {"triangulate_f64", FASTCALL(triangulate_f64), METH_FASTCALL,
+     "triangulate_f64(xy, ring_starts, is_outer) -> bytes | (status, where, message)"},
+    {"triangulate_exact", FASTCALL(triangulate_exact), METH_FASTCALL,
+     "triangulate_exact(approx, ranks, ring_starts, is_outer, area_signs, orient, incircle)"},
     {nullptr, nullptr, 0, nullptr}};
 
 PyModuleDef module_def = {PyModuleDef_HEAD_INIT, "_core",

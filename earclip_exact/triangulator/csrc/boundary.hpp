@@ -1,0 +1,523 @@
+// The boundary pre-pass under the strict rule: from input rings to the oriented boundary loops of
+// the region {w = 1}, or the first reason why w leaves {0, 1}.
+//
+// Stages (build_boundary below, in call order):
+//   1. dedupe        every vertex gets the point id of the smallest input vertex at its point;
+//   2. orient        rings cleaned of repeated points, outer rings turned counter-clockwise and
+//                    holes clockwise by the exact sign of their area (zero area: as given);
+//   3. split sweep   one exact sweep (events: points in lexicographic order) cuts every edge at
+//                    the input points in its open interior and stops at the first proper
+//                    crossing of two pieces (status CROSSING: the caller's exact arrangement
+//                    decides those inputs, which need rational crossing points);
+//   4. cancel        pieces running both ways cancel; a net multiplicity of 2 or more is OVERLAP;
+//   5. alternation   at every vertex, outgoing and incoming edges alternate around it;
+//   6. base winding  the face just left of each connected component's lowest vertex has w = 0
+//                    or 1 as the component's edges there require (a second sweep finds the
+//                    edge directly below that vertex);
+//   7. trace         loops: from each edge u -> v go on along the first edge clockwise at v.
+// Why the checks suffice (w in {0, 1} everywhere exactly when they pass) is written in
+// triangulator/boundary.py's docstring; this file implements the same checks.
+//
+// The sweep: the sweep line is vertical, turned by an infinitesimal angle so that events in
+// lexicographic (x, y) order need no special case for vertical edges. Two pieces alive at once
+// are ordered by the later of their lower endpoints, which lies below, on or above the other piece
+// (one orient2d), directions deciding between pieces that meet there, edge ids between collinear
+// ones. With no proper crossing this order is consistent, the pieces through an event point are
+// contiguous in it, and (Shamos and Hoey) the first proper crossing is between two pieces that
+// became neighbours at an earlier event, which is where each new neighbour pair is tested.
+#ifndef EARCLIP_BOUNDARY_HPP
+#define EARCLIP_BOUNDARY_HPP
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <set>
+#include <vector>
+
+#include "points.hpp"
+#include "primitives.hpp"
+
+namespace eec {
+
+struct RingInput {
+    const std::int64_t* ring_starts;  // ring k is vertices [ring_starts[k], ring_starts[k + 1])
+    Index ring_count;
+    const std::uint8_t* is_outer;     // per ring
+    const std::int8_t* area_signs;    // per ring, or nullptr: computed here (FloatPoints only)
+};
+
+struct BoundaryLoops {
+    std::vector<Index> points;          // point ids (smallest input vertex index at the point)
+    std::vector<std::int64_t> offsets;  // loop k is points[offsets[k] .. offsets[k + 1])
+};
+
+// Sign of the exact signed area of a ring of float points: a float filter with a proven bound,
+// then an exact expansion sum. Coordinates in the safe domain, so no product underflows (each is
+// 0 or at least 2^-504) or overflows.
+inline int ring_area_sign(const FloatPoints& pts, const std::vector<Index>& ring) {
+    size_t n = ring.size();
+    if (n < 3) return 0;
+    double area = 0.0, magnitude = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        Index a = ring[i], b = ring[i + 1 < n ? i + 1 : 0];
+        double left = pts.x(a) * pts.y(b), right = pts.x(b) * pts.y(a);
+        area += left - right;
+        magnitude += std::fabs(left) + std::fabs(right);
+    }
+    // Each product and difference rounds with relative error eps, the running sums add at most
+    // (2n) eps of the magnitude: (2n + 4) eps (1 + 1e-3) bounds it all for n < 2^40.
+    double bound = (2.0 * static_cast<double>(n) + 4.0) * shewchuk::epsilon * magnitude * 1.001;
+    if (area > bound) return 1;
+    if (area < -bound) return -1;
+    std::vector<double> sum(1, 0.0), next, term(4);
+    for (size_t i = 0; i < n; ++i) {
+        Index a = ring[i], b = ring[i + 1 < n ? i + 1 : 0];
+        double p1, p0, q1, q0;
+        shewchuk::Two_Product(pts.x(a), pts.y(b), p1, p0);
+        shewchuk::Two_Product(-pts.x(b), pts.y(a), q1, q0);
+        double e[2] = {p0, p1}, f[2] = {q0, q1};
+        int tlen = shewchuk::Fast_Expansion_Sum_Zeroelim(2, e, 2, f, term.data());
+        next.resize(sum.size() + static_cast<size_t>(tlen));
+        int len = shewchuk::Fast_Expansion_Sum_Zeroelim(static_cast<int>(sum.size()), sum.data(),
+                                                        tlen, term.data(), next.data());
+        next.resize(static_cast<size_t>(len));
+        sum.swap(next);
+    }
+    return shewchuk::sign_of(static_cast<int>(sum.size()), sum.data());
+}
+
+// Directed segments between point ids, with their lexicographically lower and upper ends.
+struct Segments {
+    std::vector<Index> lo, hi;      // lo < hi in (x, y) order
+    std::vector<std::uint8_t> up;   // 1 when the segment runs lo -> hi
+    std::vector<std::int64_t> origin;  // input vertex index where the input edge starts
+};
+
+// The sweep's order of alive segments (see the header comment). cur_lo is the lower end of a
+// segment's part still ahead of the sweep line (it moves when the segment is cut at a point).
+template <class P>
+struct Below {
+    using is_transparent = void;
+    struct At {
+        Index p;
+    };
+    const P* pts;
+    const std::vector<Index>* cur_lo;
+    const std::vector<Index>* hi;
+    bool operator()(Index e, Index f) const {
+        if (e == f) return false;
+        Index el = (*cur_lo)[e], eh = (*hi)[e], fl = (*cur_lo)[f], fh = (*hi)[f];
+        if (pts->compare_xy(el, fl) >= 0) {
+            int s = pts->orient(fl, fh, el);
+            if (s == 0) s = pts->orient(fl, fh, eh);
+            if (s != 0) return s < 0;
+        } else {
+            int s = pts->orient(el, eh, fl);
+            if (s == 0) s = pts->orient(el, eh, fh);
+            if (s != 0) return s > 0;
+        }
+        return e < f;  // collinear: by id
+    }
+    bool operator()(Index e, At q) const {  // segment e passes strictly below point q
+        return pts->orient((*cur_lo)[e], (*hi)[e], q.p) > 0;
+    }
+    bool operator()(At q, Index e) const {  // point q lies strictly below segment e
+        return pts->orient((*cur_lo)[e], (*hi)[e], q.p) < 0;
+    }
+};
+
+// Points in lexicographic order (their event order); equal points are already one id.
+template <class P>
+std::vector<Index> event_order(const P& pts, const std::vector<Index>& ids) {
+    std::vector<Index> order(ids);
+    std::sort(order.begin(), order.end(),
+              [&](Index a, Index b) { return pts.compare_xy(a, b) < 0; });
+    return order;
+}
+
+// Stage 3: cut the segments at input points inside them; the pieces, in their input direction,
+// each with the origin of its segment. Throws CROSSING at the first proper crossing.
+template <class P>
+void split_at_points(const P& pts, const Segments& segs, const std::vector<Index>& events,
+                     std::vector<Index>& from, std::vector<Index>& to,
+                     std::vector<std::int64_t>& origin) {
+    const size_t m = segs.lo.size();
+    std::vector<Index> cur_lo(segs.lo);
+    // segments by lower end, in event order
+    std::vector<Index> rank(static_cast<size_t>(pts.size()), -1);
+    for (size_t k = 0; k < events.size(); ++k) rank[events[k]] = static_cast<Index>(k);
+    std::vector<Index> start_count(events.size() + 1, 0);
+    for (size_t e = 0; e < m; ++e) ++start_count[rank[segs.lo[e]] + 1];
+    std::partial_sum(start_count.begin(), start_count.end(), start_count.begin());
+    std::vector<Index> starting(m);
+    {
+        std::vector<Index> fill(start_count.begin(), start_count.end() - 1);
+        for (size_t e = 0; e < m; ++e) starting[fill[rank[segs.lo[e]]]++] = static_cast<Index>(e);
+    }
+    using Cmp = Below<P>;
+    std::set<Index, Cmp> status(Cmp{&pts, &cur_lo, &segs.hi});
+    std::vector<Index> bundle, fresh;
+    std::vector<typename std::set<Index, Cmp>::iterator> inserted;
+    auto emit = [&](Index e, Index a, Index b) {
+        if (segs.up[e]) {
+            from.push_back(a);
+            to.push_back(b);
+        } else {
+            from.push_back(b);
+            to.push_back(a);
+        }
+        origin.push_back(segs.origin[e]);
+    };
+    auto check = [&](Index e, Index f) {
+        if (segments_cross(pts, cur_lo[e], segs.hi[e], cur_lo[f], segs.hi[f]))
+            fail(CROSSING, {cur_lo[e], segs.hi[e], cur_lo[f], segs.hi[f], segs.origin[e], segs.origin[f]},
+                 "edges cross");
+    };
+    for (size_t k = 0; k < events.size(); ++k) {
+        Index p = events[k];
+        auto it = status.lower_bound(typename Cmp::At{p});
+        bool has_below = it != status.begin();
+        Index below = has_below ? *std::prev(it) : -1;
+        bundle.clear();
+        while (it != status.end() && pts.orient(cur_lo[*it], segs.hi[*it], p) == 0) {
+            bundle.push_back(*it);
+            it = status.erase(it);
+        }
+        bool has_above = it != status.end();
+        Index above = has_above ? *it : -1;
+        fresh.clear();
+        for (Index e : bundle) {
+            emit(e, cur_lo[e], p);
+            if (segs.hi[e] != p) {  // p lies inside e: cut it there
+                cur_lo[e] = p;
+                fresh.push_back(e);
+            }
+        }
+        for (Index s = start_count[k]; s < start_count[k + 1]; ++s) fresh.push_back(starting[s]);
+        if (fresh.empty()) {
+            if (has_below && has_above) check(below, above);
+            continue;
+        }
+        inserted.clear();
+        for (Index e : fresh) inserted.push_back(status.insert(e).first);
+        for (auto at : inserted) {
+            if (at != status.begin()) check(*std::prev(at), *at);
+            auto after = std::next(at);
+            if (after != status.end()) check(*at, *after);
+        }
+    }
+    if (!status.empty()) fail(INTERNAL, {}, "split sweep ended with alive segments");
+}
+
+struct Net {
+    std::vector<Index> from, to;            // directed net edges, multiplicity 1
+};
+
+// Stage 4: net multiplicity of each undirected piece; pieces running both ways cancel.
+inline Net cancel_pieces(const std::vector<Index>& from, const std::vector<Index>& to,
+                         const std::vector<std::int64_t>& origin) {
+    const size_t m = from.size();
+    std::vector<Index> order(m);
+    std::iota(order.begin(), order.end(), 0);
+    auto key = [&](Index k) {
+        Index a = from[k], b = to[k];
+        return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+    };
+    std::sort(order.begin(), order.end(), [&](Index i, Index j) { return key(i) < key(j); });
+    Net net;
+    for (size_t s = 0; s < m;) {
+        auto k = key(order[s]);
+        int mult = 0;
+        size_t t = s;
+        for (; t < m && key(order[t]) == k; ++t) mult += from[order[t]] < to[order[t]] ? 1 : -1;
+        if (mult >= 2 || mult <= -2) {
+            std::vector<std::int64_t> where{k.first, k.second};
+            for (size_t u = s; u < t; ++u) where.push_back(origin[order[u]]);
+            fail(OVERLAP, std::move(where), "edges overlap in the same direction (rings overlap)");
+        }
+        if (mult == 1) {
+            net.from.push_back(k.first);
+            net.to.push_back(k.second);
+        } else if (mult == -1) {
+            net.from.push_back(k.second);
+            net.to.push_back(k.first);
+        }
+        s = t;
+    }
+    return net;
+}
+
+// The edges around each vertex, counter-clockwise from +x: CSR over point ids.
+struct Around {
+    std::vector<Index> start;      // per point id, into nbr (size n + 1)
+    std::vector<Index> nbr;        // neighbour point id
+    std::vector<std::uint8_t> out; // 1 when the edge goes out of the vertex
+    std::vector<Index> edge;       // net edge index
+};
+
+template <class P>
+Around sort_around(const P& pts, const Net& net) {
+    const size_t n = static_cast<size_t>(pts.size());
+    Around ar;
+    ar.start.assign(n + 1, 0);
+    for (size_t e = 0; e < net.from.size(); ++e) {
+        ++ar.start[net.from[e] + 1];
+        ++ar.start[net.to[e] + 1];
+    }
+    std::partial_sum(ar.start.begin(), ar.start.end(), ar.start.begin());
+    size_t total = 2 * net.from.size();
+    ar.nbr.resize(total);
+    ar.out.resize(total);
+    ar.edge.resize(total);
+    std::vector<Index> fill(ar.start.begin(), ar.start.end() - 1);
+    for (size_t e = 0; e < net.from.size(); ++e) {
+        Index a = net.from[e], b = net.to[e];
+        Index i = fill[a]++, j = fill[b]++;
+        ar.nbr[i] = b, ar.out[i] = 1, ar.edge[i] = static_cast<Index>(e);
+        ar.nbr[j] = a, ar.out[j] = 0, ar.edge[j] = static_cast<Index>(e);
+    }
+    std::vector<Index> slot;
+    for (size_t v = 0; v < n; ++v) {
+        Index s = ar.start[v], t = ar.start[v + 1];
+        if (t - s < 2) continue;
+        slot.resize(static_cast<size_t>(t - s));
+        std::iota(slot.begin(), slot.end(), s);
+        Index center = static_cast<Index>(v);
+        std::sort(slot.begin(), slot.end(), [&](Index i, Index j) {
+            return compare_around(pts, center, ar.nbr[i], ar.nbr[j]) < 0;
+        });
+        std::vector<Index> nb(slot.size()), ed(slot.size());
+        std::vector<std::uint8_t> ou(slot.size());
+        for (size_t k = 0; k < slot.size(); ++k) {
+            nb[k] = ar.nbr[slot[k]], ou[k] = ar.out[slot[k]], ed[k] = ar.edge[slot[k]];
+        }
+        std::copy(nb.begin(), nb.end(), ar.nbr.begin() + s);
+        std::copy(ou.begin(), ou.end(), ar.out.begin() + s);
+        std::copy(ed.begin(), ed.end(), ar.edge.begin() + s);
+    }
+    return ar;
+}
+
+// Stage 5: outgoing and incoming edges alternate around every vertex.
+inline void check_alternation(const Around& ar, Index n) {
+    for (Index v = 0; v < n; ++v) {
+        Index s = ar.start[v], t = ar.start[v + 1];
+        if (s == t) continue;
+        bool ok = (t - s) % 2 == 0;
+        for (Index i = s; ok && i < t; ++i) {
+            Index prev = i == s ? t - 1 : i - 1;
+            if (ar.out[i] == ar.out[prev]) ok = false;
+        }
+        if (!ok) fail(ALTERNATION, {v}, "the boundary winds more than once around a vertex");
+    }
+}
+
+// Union-find labels of point ids connected by net edges.
+inline std::vector<Index> components(const Net& net, Index n) {
+    std::vector<Index> parent(static_cast<size_t>(n));
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](Index x) {
+        while (parent[x] != x) {
+            parent[x] = parent[parent[x]];
+            x = parent[x];
+        }
+        return x;
+    };
+    for (size_t e = 0; e < net.from.size(); ++e) {
+        Index ra = find(net.from[e]), rb = find(net.to[e]);
+        if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    }
+    for (Index x = 0; x < n; ++x) parent[x] = find(x);
+    return parent;
+}
+
+// Stage 6: the face just left of each component's lowest vertex v must have w = 0 when the first
+// edge counter-clockwise from the -x direction at v goes out of v, and w = 1 when it comes in.
+// A sweep over the net edges finds the edge directly below v, whose own component was checked
+// before (its lowest vertex comes earlier), so every one of its edges has w = 1 on its left and
+// 0 on its right: w at v is 1 exactly when that edge runs lo -> hi (the region above it).
+// The w that the edges around a component's lowest vertex p require just left of p.
+template <class P>
+int required_left_winding(const P& pts, const Around& ar, Index p) {
+    Index s = ar.start[p], t = ar.start[p + 1];
+    Index first = s;  // the first edge in the lower half-plane, or the first one
+    for (Index i = s; i < t; ++i) {
+        if (half_towards(pts, p, ar.nbr[i])) {
+            first = i;
+            break;
+        }
+    }
+    return ar.out[first] ? 0 : 1;
+}
+
+template <class P>
+void check_base_winding(const P& pts, const Net& net, const Around& ar,
+                        const std::vector<Index>& events, const std::vector<Index>& label,
+                        bool several) {
+    const Index n = pts.size();
+    if (!several) {  // one component: nothing else is around it, w = 0 there
+        for (Index p : events) {
+            if (ar.start[p] == ar.start[p + 1]) continue;
+            if (required_left_winding(pts, ar, p) != 0)
+                fail(BASE_WINDING, {p},
+                     "a ring lies outside the outer ring or inside a hole, or rings overlap");
+            return;
+        }
+        return;
+    }
+    std::vector<std::uint8_t> seen(static_cast<size_t>(n), 0);
+    Segments segs;
+    const size_t m = net.from.size();
+    segs.lo.resize(m), segs.hi.resize(m), segs.up.resize(m);
+    for (size_t e = 0; e < m; ++e) {
+        bool up = pts.compare_xy(net.from[e], net.to[e]) < 0;
+        segs.lo[e] = up ? net.from[e] : net.to[e];
+        segs.hi[e] = up ? net.to[e] : net.from[e];
+        segs.up[e] = up;
+    }
+    std::vector<Index> cur_lo(segs.lo);
+    using Cmp = Below<P>;
+    std::set<Index, Cmp> status(Cmp{&pts, &cur_lo, &segs.hi});
+    for (Index p : events) {
+        Index s = ar.start[p], t = ar.start[p + 1];
+        if (s == t) continue;  // not on the net boundary
+        for (Index i = s; i < t; ++i) {  // edges ending here leave the sweep
+            Index e = ar.edge[i];
+            if (segs.hi[e] == p) status.erase(e);
+        }
+        Index root = label[p];
+        if (!seen[root]) {
+            seen[root] = 1;
+            auto it = status.lower_bound(typename Cmp::At{p});
+            int w = 0;
+            if (it != status.begin()) w = segs.up[*std::prev(it)] ? 1 : 0;
+            if (w != required_left_winding(pts, ar, p))
+                fail(BASE_WINDING, {p},
+                     "a ring lies outside the outer ring or inside a hole, or rings overlap");
+        }
+        for (Index i = s; i < t; ++i) {  // edges starting here enter it
+            Index e = ar.edge[i];
+            if (segs.lo[e] == p) status.insert(e);
+        }
+    }
+}
+
+// Stage 7: loops of the boundary; from each edge u -> v go on along the first edge clockwise at v
+// from the ray v -> u.
+inline BoundaryLoops trace_loops(const Net& net, const Around& ar) {
+    const size_t m = net.from.size();
+    // position of each net edge's entry in the list of its head vertex
+    std::vector<Index> at_head(m, -1), at_tail(m, -1);
+    for (size_t i = 0; i < ar.nbr.size(); ++i) {
+        if (ar.out[i]) at_tail[ar.edge[i]] = static_cast<Index>(i);
+        else at_head[ar.edge[i]] = static_cast<Index>(i);
+    }
+    std::vector<Index> owner(ar.nbr.size());
+    for (size_t v = 0; v + 1 < ar.start.size(); ++v)
+        for (Index i = ar.start[v]; i < ar.start[v + 1]; ++i) owner[i] = static_cast<Index>(v);
+    std::vector<std::uint8_t> used(m, 0);
+    BoundaryLoops loops;
+    loops.offsets.push_back(0);
+    for (size_t first = 0; first < m; ++first) {
+        if (used[first]) continue;
+        Index e = static_cast<Index>(first);
+        while (!used[e]) {
+            used[e] = 1;
+            loops.points.push_back(net.from[e]);
+            Index i = at_head[e];  // entry of e in the list of v = to[e]
+            Index v = owner[i];
+            Index s = ar.start[v], t = ar.start[v + 1];
+            Index j = i == s ? t - 1 : i - 1;  // first neighbour clockwise from v -> u
+            if (!ar.out[j]) fail(INTERNAL, {v}, "trace: expected an outgoing edge");
+            e = ar.edge[j];
+        }
+        if (e != static_cast<Index>(first)) fail(INTERNAL, {}, "trace: a loop did not close");
+        loops.offsets.push_back(static_cast<std::int64_t>(loops.points.size()));
+    }
+    return loops;
+}
+
+// Stages 1-2: point ids and oriented segments of the cleaned rings.
+template <class P>
+Segments oriented_segments(const P& pts, const RingInput& in, std::vector<Index>& pid,
+                           std::vector<Index>& events) {
+    const Index n = pts.size();
+    std::vector<Index> order(static_cast<size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+        int c = pts.compare_xy(a, b);
+        return c ? c < 0 : a < b;
+    });
+    pid.assign(static_cast<size_t>(n), 0);
+    events.clear();
+    for (size_t k = 0; k < order.size(); ++k) {
+        if (k > 0 && pts.same(order[k], order[k - 1])) {
+            pid[order[k]] = pid[order[k - 1]];
+        } else {
+            pid[order[k]] = order[k];  // the smallest index at this point comes first
+            events.push_back(order[k]);
+        }
+    }
+    Segments segs;
+    std::vector<Index> ring, ring_vertex;
+    for (Index r = 0; r < in.ring_count; ++r) {
+        std::int64_t a = in.ring_starts[r], b = in.ring_starts[r + 1];
+        ring.clear(), ring_vertex.clear();
+        for (std::int64_t i = a; i < b; ++i) {
+            Index q = pid[static_cast<size_t>(i)];
+            if (ring.empty() || ring.back() != q) {
+                ring.push_back(q);
+                ring_vertex.push_back(static_cast<Index>(i));
+            }
+        }
+        while (ring.size() > 1 && ring.back() == ring.front()) {
+            ring.pop_back();
+            ring_vertex.pop_back();
+        }
+        if (ring.size() < 2) continue;
+        int sign;
+        if constexpr (P::exact_callbacks) {
+            sign = in.area_signs ? in.area_signs[r] : 0;
+        } else {
+            sign = in.area_signs ? in.area_signs[r] : ring_area_sign(pts, ring);
+        }
+        int want = in.is_outer[r] ? 1 : -1;
+        bool reverse = sign == -want;
+        for (size_t k = 0; k < ring.size(); ++k) {
+            Index u = ring[k], v = ring[k + 1 < ring.size() ? k + 1 : 0];
+            if (reverse) std::swap(u, v);
+            bool up = pts.compare_xy(u, v) < 0;
+            segs.lo.push_back(up ? u : v);
+            segs.hi.push_back(up ? v : u);
+            segs.up.push_back(up);
+            segs.origin.push_back(ring_vertex[k]);
+        }
+    }
+    return segs;
+}
+
+// The whole strict pre-pass (stages 1-7).
+template <class P>
+BoundaryLoops build_boundary(const P& pts, const RingInput& in) {
+    std::vector<Index> pid, events;
+    Segments segs = oriented_segments(pts, in, pid, events);
+    std::vector<Index> from, to;
+    std::vector<std::int64_t> origin;
+    from.reserve(segs.lo.size()), to.reserve(segs.lo.size()), origin.reserve(segs.lo.size());
+    split_at_points(pts, segs, events, from, to, origin);
+    segs = Segments();
+    Net net = cancel_pieces(from, to, origin);
+    from = std::vector<Index>(), to = std::vector<Index>(), origin = std::vector<std::int64_t>();
+    Around ar = sort_around(pts, net);
+    check_alternation(ar, pts.size());
+    std::vector<Index> label = components(net, pts.size());
+    bool several = false;
+    for (size_t e = 1; e < net.from.size() && !several; ++e)
+        several = label[net.from[e]] != label[net.from[0]];
+    check_base_winding(pts, net, ar, events, label, several);
+    return trace_loops(net, ar);
+}
+
+}  // namespace eec
+
+#endif
