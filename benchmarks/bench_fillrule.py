@@ -16,9 +16,9 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from common import median_time  # noqa: E402
 
-from earclip_exact.arrangement import split_edges
-from earclip_exact.fillrule import build_fill_boundary, read_rings_as_given
-from earclip_exact.inputs import read_polygon
+from earclip_exact.triangulator.arrangement import split_edges
+from earclip_exact.triangulator.fillrule import build_fill_boundary, read_rings_as_given
+from earclip_exact.triangulator.inputs import read_polygon
 
 FIXTURES = Path(__file__).resolve().parent.parent / "tests" / "data" / "earcut"
 

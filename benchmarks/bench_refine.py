@@ -20,8 +20,8 @@ from common import load_fixtures, median_time  # noqa: E402
 
 from earclip_exact import triangulate  # noqa: E402
 from earclip_exact.errors import InvalidPolygonError  # noqa: E402
-from earclip_exact.quality import quality_report  # noqa: E402
-from earclip_exact.refine import refine  # noqa: E402
+from earclip_exact.mesh.quality import quality_report  # noqa: E402
+from earclip_exact.mesh.refinement import refine  # noqa: E402
 
 QUALITY_FIXTURES = ["dude", "water3", "eberly-3", "issue35", "hilbert", "water-huge3"]
 PICTURE_FIXTURES = ["dude", "eberly-3"]
@@ -99,7 +99,7 @@ def quality_table(fixtures):
 
 
 def write_pictures(fixtures, directory):
-    from earclip_exact.render import render_svg
+    from earclip_exact.io.render import render_svg
     directory.mkdir(parents=True, exist_ok=True)
     for name in PICTURE_FIXTURES:
         rings, base = fixtures[name]

@@ -22,7 +22,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
 
-from earclip_exact.validate import validate  # noqa: E402
+from earclip_exact import validate  # noqa: E402
 
 FIXTURES = os.path.join(HERE, "..", "tests", "data", "earcut")
 

@@ -32,8 +32,8 @@ def to_input_indices(rings, result):
 
 
 def main():
-    from earclip_exact.compare import run_manifold3d, run_mapbox_earcut, run_triangle
-    from earclip_exact.validate import validate
+    from earclip_exact.peers.compare import run_manifold3d, run_mapbox_earcut, run_triangle
+    from earclip_exact import validate
     os.makedirs(OUT, exist_ok=True)
     summary = {}
     for name in sorted(os.listdir(FIXTURES)):

@@ -1,26 +1,24 @@
 """earclip-exact: exact polygon triangulation, an exact triangulation validator, formats and a CLI.
 
-Every geometric decision goes through the exact predicates of the ``predicates`` package.
-Public names other than ``validate`` and ``refine`` are loaded on first use.
+Every geometric decision goes through the exact predicates of the ``predicates`` package. The
+public names are loaded on first use. The subpackages are the rooms of the house (see
+ARCHITECTURE.md): ``triangulator``, ``mesh``, ``validator``, ``io``, ``cli``, ``peers``; the top
+level holds the public surface (``api``, ``result``, ``errors``).
 """
 import importlib
 
 _EXPORTS = {
     "triangulate": "api", "triangulate_rings": "api", "earcut": "api",
-    "triangulate_float64": "api", "Triangulation": "result", "refine": "refine",
-    "validate": "validate", "is_valid_triangulation": "validate",
-    "check_triangulation": "validate", "ValidationReport": "validate",
+    "triangulate_float64": "api", "Triangulation": "result", "refine": "mesh.refinement",
+    "validate": "validator", "is_valid_triangulation": "validator",
+    "check_triangulation": "validator", "ValidationReport": "validator",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",
-    "TriangulationDefectError": "errors", "check_rounded": "fillrule", "RoundingReport": "fillrule",
-    "insert_points": "refine", "quality_report": "quality",
+    "TriangulationDefectError": "errors", "check_rounded": "triangulator.fillrule",
+    "RoundingReport": "triangulator.fillrule", "insert_points": "mesh.refinement",
+    "quality_report": "mesh.quality",
 }
 
 __all__ = sorted(_EXPORTS)
-
-# These two share their module's name: bind the functions now, or importing the submodule first
-# (``from earclip_exact.validate import ...``) would leave the module under the package's name.
-from .refine import refine  # noqa: E402
-from .validate import validate  # noqa: E402
 __version__ = "0.1.0"
 
 

@@ -4,11 +4,11 @@ from fractions import Fraction
 import numpy as np
 from predicates import to_float
 
-from .boundary import build_boundary
-from .bridge import bridge_holes
-from .clip import clip_ring
+from .triangulator.boundary import build_boundary
+from .triangulator.bridge import bridge_holes
+from .triangulator.clip import clip_ring
 from .errors import InputError
-from .inputs import read_polygon
+from .triangulator.inputs import read_polygon
 from .result import Triangulation
 
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
@@ -46,7 +46,7 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
         ``vertices`` are float64: input coordinates that are not floats are rounded there (beyond
         the float range, to +-inf), and fill-rule crossing points are new rows rounded to the
         nearest float64; ``exact_vertices`` holds every vertex exactly, and
-        ``earclip_exact.fillrule.check_rounded`` decides whether the rounded mesh is still valid.
+        ``earclip_exact.check_rounded`` decides whether the rounded mesh is still valid.
         Input vertices not on the boundary (spike tips, points of zero-area rings, the second of
         two equal points) are not used.
 
@@ -74,15 +74,15 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
     if fill_rule is None:
         boundary = build_boundary(polygon)
     else:
-        from .fillrule import build_fill_boundary
+        from .triangulator.fillrule import build_fill_boundary
         boundary = build_fill_boundary(polygon, fill_rule)
     result = _finish(polygon, boundary)
     points = None if points is None else list(points)
     if points:
-        from .refine import insert_points
+        from .mesh.refinement import insert_points
         return insert_points(result, points)  # inserting ends with a full pass of flips
     if refine:
-        from .refine import refine as refine_triangulation
+        from .mesh.refinement import refine as refine_triangulation
         result = refine_triangulation(result)
     return result
 

@@ -190,7 +190,7 @@ def region_area2(rings):
 
 def is_well_formed(rings):
     """Whether the rings define a region under the strict rule, by the exact validator."""
-    from earclip_exact.validate import validate
+    from earclip_exact import validate
     try:
         report = validate(rings_to_json(rings), [])
     except ValueError:

@@ -43,7 +43,7 @@ def run_atheris(target_name, families=None, seconds=60, seed=0, out_dir=None, pe
     from hypothesis import HealthCheck, given, settings
     packages = ["earclip_exact", "predicates"] + ([target_name.split(":")[0].split(".")[0]] if ":" in target_name else [])
     with atheris.instrument_imports(include=packages):  # coverage of the code under test only
-        for module in ("earclip_exact.api", "earclip_exact.validate") + tuple(
+        for module in ("earclip_exact.api", "earclip_exact.validator") + tuple(
                 [target_name.split(":")[0]] if ":" in target_name else []):
             importlib.import_module(module)
 

@@ -72,7 +72,7 @@ def judge_rejection(rings, outcome, expect_rejection):
 def judge_triangles(rings, outcome):
     """Validate the answered triangles exactly; return the defect and conformance kinds."""
     from earclip_exact.errors import InputError
-    from earclip_exact.validate import validate
+    from earclip_exact import validate
     try:
         report = validate([[list(p) for p in ring] for ring in rings], outcome.triangles or [],
                           None if outcome.coordinates else outcome.vertices)

@@ -10,7 +10,7 @@ Input is built from small integers and nudged last (scaled by a power of two, mo
 
     from hypothesis import given
     from fuzz.strategies import polygons
-    from earclip_exact.validate import validate
+    from earclip_exact import validate
 
     @given(polygons(families=["touching", "near_collinear"]))
     def test_my_triangulator(rings):

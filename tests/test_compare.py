@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from earclip_exact.compare import compare, counter_clockwise, judge, print_table, run_peer
+from earclip_exact.peers.compare import compare, counter_clockwise, judge, print_table, run_peer
 
 SQUARE = [[[0, 0], [2, 0], [2, 2], [0, 2]]]
 

@@ -6,9 +6,9 @@ import pytest
 
 from earclip_exact.api import triangulate, triangulate_rings
 from earclip_exact.errors import InputError
-from earclip_exact.fillrule import check_rounded
+from earclip_exact import check_rounded
 from earclip_exact.result import Triangulation
-from earclip_exact.validate import validate
+from earclip_exact import validate
 
 from test_fillrule_oracle import (RULES, exact_coords, region_area, ring_edges, tiling_defect,
                                   winding)

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from earclip_exact.api import triangulate
-from earclip_exact.validate import validate
+from earclip_exact import validate
 
 from test_fillrule_oracle import (RULES, cross, exact_coords, ring_edges, rule_holds,
                                   tiling_defect, winding)

@@ -6,7 +6,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from earclip_exact.api import triangulate
-from earclip_exact.validate import validate
+from earclip_exact import validate
 
 from test_fillrule_oracle import RULES, cross, exact_coords, ring_edges, rule_holds, tiling_defect, winding
 

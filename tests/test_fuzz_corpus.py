@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, Phase, given, settings
 
 from earclip_exact import triangulate
 from earclip_exact.errors import InvalidPolygonError
-from earclip_exact.validate import validate
+from earclip_exact import validate
 from fuzz.campaign import corpus_files, replay
 from fuzz.strategies import cases
 from oracle import on_some_edge, winding_number

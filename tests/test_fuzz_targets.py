@@ -3,7 +3,7 @@ import json
 
 import pytest
 
-from earclip_exact.validate import validate
+from earclip_exact import validate
 from fuzz.cli import main
 from fuzz.judge import judge
 from fuzz.targets import Outcome, Target, available_targets

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from earclip_exact.api import triangulate
-from earclip_exact.quality import format_report, quality_report
+from earclip_exact.mesh.quality import format_report, quality_report
 from earclip_exact.result import Triangulation
 
 DATA = Path(__file__).parent / "data" / "earcut"

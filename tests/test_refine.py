@@ -14,8 +14,8 @@ import pytest
 
 from earclip_exact.api import triangulate
 from earclip_exact.errors import InvalidPolygonError
-from earclip_exact.refine import refine
-from earclip_exact.validate import validate
+from earclip_exact.mesh.refinement import refine
+from earclip_exact import validate
 from oracle import TRANSFORMS, region_area2, transform_rings
 
 DATA = Path(__file__).parent / "data" / "earcut"
@@ -323,7 +323,7 @@ def perturbed_incircle(quad, frame):
 
 
 def test_tie_rule_matches_explicit_perturbation():
-    from earclip_exact.refine import FRAMES, TieBreaker
+    from earclip_exact.mesh.refinement import FRAMES, TieBreaker
     # refine's frame (swap, sx, sy) is (x, y) -> (sx * x, sy * y), then swapped
     names = {(False, 1, 1): "identity", (False, 1, -1): "mirror_rot180", (False, -1, 1): "mirror",
              (False, -1, -1): "rot180", (True, 1, 1): "mirror_rot270", (True, 1, -1): "rot90",

@@ -16,8 +16,8 @@ from hypothesis import strategies as st
 
 from earclip_exact.api import triangulate
 from earclip_exact.errors import InputError
-from earclip_exact.refine import insert_points
-from earclip_exact.validate import validate
+from earclip_exact.mesh.refinement import insert_points
+from earclip_exact import validate
 from oracle import TRANSFORMS, transform_rings
 from test_refine import (INVERSE, count_ties, exact, grid_boundary_ring, half_edges, incircle_exact,
                          interior_quads, symmetries, triangle_cdt, triangle_set)

@@ -3,8 +3,8 @@ import json
 import xml.etree.ElementTree as ET
 
 from earclip_exact.cli import main
-from earclip_exact.render import render_svg
-from earclip_exact.validate import validate
+from earclip_exact.io.render import render_svg
+from earclip_exact import validate
 
 SQUARE = [[[0, 0], [2, 0], [2, 2], [0, 2]]]
 NS = "{http://www.w3.org/2000/svg}"

@@ -4,7 +4,7 @@ from fractions import Fraction
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from earclip_exact.sweep import SweepInconsistent, first_crossing
+from earclip_exact.triangulator.sweep import SweepInconsistent, first_crossing
 
 
 def cross(a, b, c, d):
@@ -50,7 +50,7 @@ def test_sweep_matches_all_pairs(segments):
 @given(segments_strategy)
 @settings(max_examples=400, deadline=None)
 def test_batch_crossing_check_matches_all_pairs(segments):
-    from earclip_exact.boundary import _find_crossing_batch
+    from earclip_exact.triangulator.boundary import _find_crossing_batch
     points = sorted({(float(x), float(y)) for s in segments for x, y in s})
     pid = {p: k for k, p in enumerate(points)}
     edges = [(pid[tuple(map(float, a))], pid[tuple(map(float, b))]) for a, b in segments]

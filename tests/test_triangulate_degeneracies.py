@@ -6,7 +6,7 @@ import pytest
 
 from earclip_exact import triangulate
 from earclip_exact.errors import InputError, InvalidPolygonError
-from earclip_exact.validate import validate
+from earclip_exact import validate
 from oracle import region_area2, triangles_area2, winding_number
 from test_triangulate_properties import check
 

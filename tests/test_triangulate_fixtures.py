@@ -13,7 +13,7 @@ import pytest
 
 from earclip_exact import triangulate
 from earclip_exact.errors import InvalidPolygonError
-from earclip_exact.validate import validate
+from earclip_exact import validate
 from oracle import TRANSFORMS, on_some_edge, transform_rings, winding_number
 
 DATA = Path(__file__).parent / "data" / "earcut"

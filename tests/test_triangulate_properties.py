@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from earclip_exact import triangulate
 from earclip_exact.errors import InvalidPolygonError
-from earclip_exact.validate import validate
+from earclip_exact import validate
 from oracle import on_some_edge, region_area2, transform_rings, triangles_area2, winding_number, TRANSFORMS
 
 SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])

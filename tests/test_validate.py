@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from earclip_exact.errors import InputError, TriangulationDefectError
-from earclip_exact.validate import check_triangulation, is_valid_triangulation, validate
+from earclip_exact import check_triangulation, is_valid_triangulation, validate
 
 SQUARE = [[[0, 0], [2, 0], [2, 2], [0, 2]]]
 

@@ -5,12 +5,11 @@ import os
 import pytest
 
 PACKAGE = os.path.join(os.path.dirname(__file__), "..", "earclip_exact")
-MINE = ["validate.py", "validate_input.py", "validate_chain.py", "validate_geometry.py", "validate_wellformed.py",
-        "render.py",
-        "compare.py", "cmd_validate.py", "cmd_render.py"]
-ALLOWED_LOCAL = {"errors", "formats", "validate", "validate_input", "validate_chain", "validate_geometry",
-                 "validate_wellformed",
-                 "render", "cmd_validate"}
+MINE = ["validator/__init__.py", "validator/validation.py", "validator/inputs.py", "validator/chain.py",
+        "validator/geometry.py", "validator/wellformed.py", "io/render.py",
+        "peers/compare.py", "cli/validate.py", "cli/render.py"]
+ALLOWED_LOCAL = {"errors", "io", "formats", "validator", "validation", "inputs", "chain", "geometry",
+                 "wellformed", "render", "validate"}
 ALLOWED_TOP = {"numpy", "predicates", "earclip_exact"}
 PEERS = {"mapbox_earcut", "earcut", "triangle", "shapely", "manifold3d"}  # compare.py's workers only
 
@@ -32,11 +31,11 @@ def test_imports_follow_the_graph(name):
     for level, module in imports_of(os.path.join(PACKAGE, name)):
         top = module.split(".")[0]
         if level:
-            assert top in ALLOWED_LOCAL, f"{name} imports .{module}"
+            assert not module or top in ALLOWED_LOCAL, f"{name} imports .{module}"
         elif top == "earclip_exact":
             assert module.split(".")[1] in ALLOWED_LOCAL, f"{name} imports {module}"
         elif top == "predicates":
             assert module == "predicates", f"{name} imports {module}, not the public API"
         else:
-            assert top in stdlib or top == "numpy" or (name == "compare.py" and top in PEERS), \
+            assert top in stdlib or top == "numpy" or (name == "peers/compare.py" and top in PEERS), \
                 f"{name} imports {module}"

@@ -13,7 +13,7 @@ import os
 import numpy as np
 import pytest
 
-from earclip_exact.validate import validate
+from earclip_exact import validate
 
 HERE = os.path.dirname(__file__)
 FIXTURES = os.path.join(HERE, "data", "earcut")

@@ -2,7 +2,7 @@
 import numpy as np
 
 from earclip_exact.api import triangulate
-from earclip_exact.render import render_svg
+from earclip_exact.io.render import render_svg
 
 RINGS = [[(0, 10), (6, -8), (-10, 3), (10, 3), (-6, -8)],  # a pentagram, clockwise
          [(14, -8), (24, -8), (24, 2), (14, 2)], [(19, -3), (29, -3), (29, 7), (19, 7)],  # CCW squares

@@ -60,14 +60,14 @@ from fractions import Fraction
 
 import numpy as np
 
-from .errors import InputError, TriangulationDefectError
-from .validate_chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
+from ..errors import InputError, TriangulationDefectError
+from .chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
                              reduce_on_lines, triangle_edges)
-from .validate_geometry import (beside, boxes, centroid_point, coverage_at, filled_boundary, find_ill_formed,
+from .geometry import (beside, boxes, centroid_point, coverage_at, filled_boundary, find_ill_formed,
                                 orient_rows,
                                 on_region_boundary, overlapping_pairs, points_inside_edges, ring_orientations, winding_at)
-from .validate_input import build_problem, with_points
-from .validate_wellformed import a_proper_crossing, prove_well_formed
+from .inputs import build_problem, with_points
+from .wellformed import a_proper_crossing, prove_well_formed
 
 FILL_RULES = {  # which winding numbers a fill rule fills
     "evenodd": lambda w: w % 2 != 0,

@@ -4,7 +4,7 @@ This module only moves data between files and Python lists; it decides nothing a
 """
 import json
 
-from .errors import InputError
+from ..errors import InputError
 
 
 def read_json(path):

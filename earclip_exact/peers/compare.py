@@ -1,4 +1,4 @@
-"""Certify other triangulators: ``python -m earclip_exact.compare FIXTURES_DIR [--verbose]``.
+"""Certify other triangulators: ``python -m earclip_exact.peers.compare FIXTURES_DIR [--verbose]``.
 
 Runs every installed peer (mapbox_earcut, earcut-py, Triangle, shapely's constrained Delaunay,
 manifold3d) on every rings file of a folder, validates each result exactly, and prints per peer
@@ -150,7 +150,7 @@ def run_peer(peer, paths, timeout=TIMEOUT):
     """Results of one peer on every path: a dict path -> result dict (status ok/error/crash/timeout)."""
     results, todo = {}, list(paths)
     while todo:
-        proc = subprocess.Popen([sys.executable, "-m", "earclip_exact.compare", "--worker", peer] + todo,
+        proc = subprocess.Popen([sys.executable, "-m", "earclip_exact.peers.compare", "--worker", peer] + todo,
                                 stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
         lines = queue.Queue()
         reader = threading.Thread(target=pump, args=(proc.stdout, lines), daemon=True)
@@ -181,8 +181,8 @@ def pump(stream, lines):
 
 def judge(rings, result):
     """Validate one peer result; return (status, report or None, message)."""
-    from .errors import EarclipError
-    from .validate import validate
+    from ..errors import EarclipError
+    from ..validator.validation import validate
     if result["status"] != "ok":
         return result["status"], None, result.get("message", "")
     triangles = result["triangles"]
@@ -247,7 +247,7 @@ def print_table(summary, out=sys.stdout):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="python -m earclip_exact.compare",
+    parser = argparse.ArgumentParser(prog="python -m earclip_exact.peers.compare",
                                      description="Validate the installed peer triangulators on a folder of rings files.")
     parser.add_argument("folder", nargs="?", help="folder of rings JSON files (earcut's fixtures format)")
     parser.add_argument("--peer", action="append", choices=PEERS, help="only this peer (repeatable)")

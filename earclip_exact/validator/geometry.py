@@ -15,7 +15,7 @@ import numpy as np
 
 from predicates import intersection_point, orient2d, orient2d_batch
 
-from .validate_chain import next_in_ring
+from .chain import next_in_ring
 
 _DEKKER_SPLITTER = 134217729.0  # 2**27 + 1
 _MAX_CELLS = 64  # a box over more grid cells than this is paired directly

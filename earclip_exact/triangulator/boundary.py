@@ -33,36 +33,15 @@ from fractions import Fraction
 import numpy as np
 from predicates import orient2d, orient2d_batch
 
-from .errors import InvalidPolygonError
+from ..errors import InvalidPolygonError
 from .candidates import box_box_pairs, iter_box_point_pairs
+from .fillrule import WindingOutOfRange, boundary_of_edges
+from .planar import Boundary, bounding_box, cancel_pieces, trace_loops
 from .spatial import Grid
 from .sweep import SweepInconsistent, first_crossing
+from .witness import edge_grid, find_witness, winding_at
 
 _EPS = 2.0 ** -53
-
-
-class Boundary:
-    """The oriented boundary of the region, as loops of point ids.
-
-    Attributes
-    ----------
-    points : list of tuple
-        Distinct points (exact coordinates), indexed by point id.
-    representative : list of int
-        For each point id, the output vertex index: the smallest input vertex index at that
-        point, or ``n_input + k`` for the k-th entry of ``new_points``.
-    loops : list of list of int
-        Closed loops of point ids, each with the region on its left; a counter-clockwise loop
-        is the outer boundary of a face, a clockwise one a hole of a face.
-    new_points : list of tuple
-        Exact points that are vertices of the boundary but not of the input, in output order.
-    """
-
-    def __init__(self, points, representative, loops, new_points=()):
-        self.points = points
-        self.representative = representative
-        self.loops = loops
-        self.new_points = list(new_points)  # exact points not in the input (fill-rule crossings)
 
 
 # ---------------------------------------------------------------------------- exact measures
@@ -97,11 +76,6 @@ def ring_area_sign(xs, ys):
     return (total > 0) - (total < 0)
 
 
-def _half(dx, dy):
-    """0 for directions in the upper half-plane (angle in [0, pi)), 1 for the lower one."""
-    return 0 if dy > 0 or (dy == 0 and dx > 0) else 1
-
-
 def _half_towards(c, q):
     """_half of the direction c -> q, by comparisons only (a difference of a float and an int or
     Fraction is rounded in Python; a comparison never is)."""
@@ -132,104 +106,6 @@ def segments_cross(a, b, c, d):
     o3 = orient2d(c, d, a)
     o4 = orient2d(c, d, b)
     return o3 != 0 and o4 != 0 and o3 != o4
-
-
-# ---------------------------------------------------------------------------- winding numbers
-
-def _ray_hit(base, d, a, b):
-    """Smallest s > 0 with base + s d on the closed segment ab, or None (all exact Fractions)."""
-    bx, by = base
-    dx, dy = d
-    ax, ay = Fraction(a[0]), Fraction(a[1])
-    ex, ey = Fraction(b[0]) - ax, Fraction(b[1]) - ay
-    denom = dx * ey - dy * ex
-    wx, wy = ax - bx, ay - by
-    if denom == 0:
-        if wx * dy - wy * dx != 0:
-            return None  # parallel lines
-        hits = []
-        for qx, qy in ((ax, ay), (ax + ex, ay + ey)):  # collinear: the endpoints ahead
-            s = ((qx - bx) * dx + (qy - by) * dy) / (dx * dx + dy * dy)
-            if s > 0:
-                hits.append(s)
-        return min(hits) if hits else None
-    s = (wx * ey - wy * ex) / denom
-    t = (wx * dy - wy * dx) / denom
-    return s if s > 0 and 0 <= t <= 1 else None
-
-
-def find_witness(bases, edges, points):
-    """A point near one of `bases`, on no edge, whose winding number is outside {0, 1}.
-
-    Around each base point, one probe goes into each sector between the edges through it, at
-    half the distance to the nearest other edge along the probe, so the probe lands in the face
-    that the sector opens into; its winding number is then counted exactly. Returns
-    (point, winding) or None.
-    """
-    grid = _edge_grid(edges, points)
-    for base in bases:
-        base = (Fraction(base[0]), Fraction(base[1]))
-        directions = []
-        through = set()
-        for k in set(grid.query_box(base[0], base[1], base[0], base[1])):
-            a, b = edges[k]
-            pa, pb = points[a], points[b]
-            if _ray_through_base(base, pa, pb):
-                through.add(k)
-                for q in (pa, pb):
-                    if q != base:
-                        directions.append((Fraction(q[0]) - base[0], Fraction(q[1]) - base[1]))
-        for d in _sector_probes(directions):
-            end = (base[0] + d[0], base[1] + d[1])
-            nearest = Fraction(1)
-            for k in set(grid.query_box(min(base[0], end[0]), min(base[1], end[1]),
-                                        max(base[0], end[0]), max(base[1], end[1]))):
-                if k in through:
-                    continue
-                a, b = edges[k]
-                hit = _ray_hit(base, d, points[a], points[b])
-                if hit is not None and hit < nearest:
-                    nearest = hit
-            t = nearest / 2
-            p = (base[0] + t * d[0], base[1] + t * d[1])
-            w = winding_at(p, edges, points, grid)
-            if w not in (0, 1):
-                return p, w
-    return None
-
-
-def _ray_through_base(base, a, b):
-    """True when the closed segment ab contains base (such edges bound the probe's sector)."""
-    return orient2d(a, b, base) == 0 and min(a, b) <= base <= max(a, b)
-
-
-def _sector_probes(directions):
-    """One direction strictly inside each sector between the given directions (or 4 if none)."""
-    if not directions:
-        return [(Fraction(1), Fraction(0)), (Fraction(0), Fraction(1)),
-                (Fraction(-1), Fraction(0)), (Fraction(0), Fraction(-1))]
-    origin = (Fraction(0), Fraction(0))
-    unique = []
-    for d in directions:
-        if not any(orient2d(origin, d, u) == 0 and _half(*d) == _half(*u) for u in unique):
-            unique.append(d)
-
-    def compare(p, q):
-        hp, hq = _half(*p), _half(*q)
-        if hp != hq:
-            return hp - hq
-        return -int(orient2d(origin, p, q))
-
-    unique.sort(key=functools.cmp_to_key(compare))
-    probes = []
-    for i, d1 in enumerate(unique):
-        d2 = unique[(i + 1) % len(unique)]
-        turn = orient2d(origin, d1, d2)
-        if len(unique) > 1 and turn > 0:
-            probes.append((d1[0] + d2[0], d1[1] + d2[1]))  # inside a convex sector
-        else:
-            probes.append((-d1[1], d1[0]))  # a sector of pi or more: turn d1 by 90 degrees
-    return probes
 
 
 # ---------------------------------------------------------------------------- the pipeline
@@ -277,12 +153,6 @@ class _Rings:
         while len(order) > 1 and self.vertex_pid[order[-1]] == self.vertex_pid[order[0]]:
             order.pop()
         return order
-
-
-def _bounding_box(points):
-    xs = [p[0] for p in points]
-    ys = [p[1] for p in points]
-    return min(xs), min(ys), max(xs), max(ys)
 
 
 def split_at_points(edges, points):
@@ -336,7 +206,7 @@ def _points_inside_edges_batch(edges, points):
 
 def _points_inside_edges_scalar(edges, points):
     """{edge index: [point ids in its open interior]} for exact points of any type."""
-    grid = Grid(*_bounding_box(points), len(points))
+    grid = Grid(*bounding_box(points), len(points))
     for pid, (x, y) in enumerate(points):
         grid.add_point(pid, x, y)
     inside = {}
@@ -350,15 +220,6 @@ def _points_inside_edges_scalar(edges, points):
                 if orient2d(pa, pb, p) == 0:
                     inside.setdefault(k, []).append(pid)
     return inside
-
-
-def cancel_pieces(pieces):
-    """Net multiplicity of each undirected piece: {(u, v): m} with u < v, m != 0 (u -> v if m > 0)."""
-    net = {}
-    for a, b in pieces:
-        key, step = ((a, b), 1) if a < b else ((b, a), -1)
-        net[key] = net.get(key, 0) + step
-    return {key: m for key, m in net.items() if m}
 
 
 def find_crossing(edges, points):
@@ -414,7 +275,7 @@ def find_crossing_by_grid(edges, points):
     """Return a pair of indices of edges that cross properly, or None (candidate pairs by grid)."""
     if len(edges) < 2:
         return None
-    grid = Grid(*_bounding_box(points), len(edges))
+    grid = Grid(*bounding_box(points), len(edges))
     for k, (a, b) in enumerate(edges):
         pa, pb = points[a], points[b]
         grid.add_box(k, min(pa[0], pb[0]), min(pa[1], pb[1]), max(pa[0], pb[0]), max(pa[1], pb[1]))
@@ -436,48 +297,6 @@ def find_crossing_by_grid(edges, points):
                 if segments_cross(pa, pb, pc, pd):
                     return bucket[i], bucket[j]
     return None
-
-
-def _edge_grid(edges, points):
-    grid = Grid(*_bounding_box(points), len(edges))
-    for k, (a, b) in enumerate(edges):
-        pa, pb = points[a], points[b]
-        grid.add_box(k, min(pa[0], pb[0]), min(pa[1], pb[1]), max(pa[0], pb[0]), max(pa[1], pb[1]))
-    return grid
-
-
-def winding_at(p, edges, points, grid):
-    """Winding number of the directed edges at point p, edges through p excluded.
-
-    Counts the edges that cross the horizontal line through p strictly to its left, with the
-    usual half-open rule for endpoints on the line, using only the grid cells of p's row. For a
-    point on no edge this is its winding number; for a vertex, the winding number just left of it
-    as seen by the other edges.
-    """
-    px, py = p
-    seen = set()
-    w = 0
-    row = grid.row(py)
-    for _, bucket in grid.column_bucket_lists(row, grid.column(px), 0):
-        for k in bucket:
-            if k in seen:
-                continue
-            seen.add(k)
-            a, b = edges[k]
-            ay = points[a][1]
-            by = points[b][1]
-            if ay <= py < by:
-                if orient2d(points[a], points[b], p) < 0:
-                    w -= 1
-            elif by <= py < ay:
-                if orient2d(points[a], points[b], p) > 0:
-                    w += 1
-    return w
-
-
-def winding_left_of(pid, edges, points, grid):
-    """Winding number just left of point `pid` as seen by the edges not through it (``winding_at``)."""
-    return winding_at(points[pid], edges, points, grid)
 
 
 def _components(edges, count):
@@ -540,7 +359,6 @@ def build_boundary(polygon):
         # Three or more edges through one point, alternating in and out: w stays in {0, 1}
         # there, and the region needs the crossing point as a vertex of its own. The exact
         # arrangement finds every crossing; any other place where w leaves {0, 1} is reported.
-        from .fillrule import WindingOutOfRange, boundary_of_edges
         try:
             return boundary_of_edges(list(points), list(rings.representative), list(rings.edges),
                                      len(polygon.xs), "positive", strict=True)
@@ -569,7 +387,7 @@ def build_boundary(polygon):
         r = labels[v]
         if r not in lowest or points[v] < points[lowest[r]]:
             lowest[r] = v
-    grid = _edge_grid(edges, points) if len(lowest) > 1 else None
+    grid = edge_grid(edges, points) if len(lowest) > 1 else None
     for r, v in sorted(lowest.items()):
         order, kinds = around[v]
         # order starts at angle 0; the first edge counter-clockwise from the -x direction is the
@@ -584,24 +402,3 @@ def build_boundary(polygon):
     return Boundary(points, rings.representative, trace_loops(edges, around))
 
 
-def trace_loops(edges, around):
-    """Loops of the region's boundary: from each edge u -> v, go on along the first edge clockwise at v."""
-    position = {}
-    for v, (order, _) in around.items():
-        for i, n in enumerate(order):
-            position[(v, n)] = i
-    unused = set(edges)
-    loops = []
-    for start in edges:
-        if start not in unused:
-            continue
-        loop = []
-        u, v = start
-        while (u, v) in unused:
-            unused.discard((u, v))
-            loop.append(u)
-            order, _ = around[v]
-            w = order[position[(v, u)] - 1]  # first neighbour clockwise from the ray v -> u
-            u, v = v, w
-        loops.append(loop)
-    return loops

@@ -44,9 +44,9 @@ def load_demo_polygon():
 
 
 def run(args):
-    from .api import triangulate
-    from .cmd_triangulate import write_svg
-    from .validate import validate
+    from ..api import triangulate
+    from .triangulate import write_svg
+    from ..validator.validation import validate
     wrong, counts = kettner_disagreements()
     print("1. orient2d on Kettner's 256 x 256 grid of floats next to the line through "
           "(12, 12) and (24, 24):")

@@ -7,8 +7,8 @@ import json
 import sys
 from fractions import Fraction
 
-from .errors import InputError
-from .formats import polygon_from_json, read_json
+from ..errors import InputError
+from ..io.formats import polygon_from_json, read_json
 
 
 def add_parser(subparsers):
@@ -74,7 +74,7 @@ def merge_exact_vertices(vertices, exact_new, where):
 
 
 def run(args):
-    from .validate import validate
+    from ..validator.validation import validate
     rings = load_rings(args.polygon)
     triangles, vertices = load_triangles(args.triangles)
     report = validate(rings, triangles, vertices, allow_steiner=not args.no_steiner, fill_rule=args.fill_rule)

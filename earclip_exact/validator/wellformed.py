@@ -8,7 +8,7 @@ Everything is decided by orient2d on input points and exact comparisons of float
 """
 import numpy as np
 
-from .validate_geometry import Grid, box_pairs, boxes, orient_rows, orient_rows_shared
+from .geometry import Grid, box_pairs, boxes, orient_rows, orient_rows_shared
 
 
 def prove_well_formed(problem, tri, edges):

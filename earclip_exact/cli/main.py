@@ -1,4 +1,4 @@
-"""The command line: ``earclip-exact COMMAND ...``; each command lives in its own ``cmd_*`` module.
+"""The command line: ``earclip-exact COMMAND ...``; each command lives in its own module of ``cli``.
 
 ``main(argv) -> int`` so that tests call it directly. Exit codes: 0 success or valid, 1 a rejected
 polygon or an invalid triangulation, 2 unusable input or usage, 3 an internal error (a bug: the
@@ -8,7 +8,7 @@ import argparse
 import importlib
 import sys
 
-from .errors import EarclipError, InvalidPolygonError, TriangulationDefectError
+from ..errors import EarclipError, InvalidPolygonError, TriangulationDefectError
 
 COMMANDS = ("demo", "triangulate", "validate", "render")
 
@@ -20,7 +20,7 @@ def build_parser():
         description="Exact polygon triangulation, validation and rendering.")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
-        importlib.import_module(f"earclip_exact.cmd_{name}").add_parser(sub)
+        importlib.import_module(f"earclip_exact.cli.{name}").add_parser(sub)
     return parser
 
 

@@ -7,7 +7,7 @@ from html import escape
 
 import numpy as np
 
-from .validate_input import build_problem
+from ..validator.inputs import build_problem
 
 STYLE = {  # what each defect looks like, and its legend label
     "triangle": ("#dbe9f6", "#7a9cc6", "triangle"),
@@ -61,7 +61,7 @@ def render_svg(rings, triangles=None, report=None, *, vertices=None, width=800, 
     """
     problem = build_problem(rings, triangles, vertices)
     if report is None and check and triangles is not None:
-        from .validate import validate
+        from ..validator.validation import validate
         report = validate(rings, triangles, vertices, fill_rule=fill_rule)
     xy = problem.xy
     ring_paths = [xy[ids] for ids in problem.rings if len(ids)]

@@ -37,8 +37,9 @@ from fractions import Fraction
 from predicates import orient2d
 
 from .arrangement import approximate, edge_grid, split_edges
-from .boundary import Boundary, cancel_pieces, trace_loops, winding_left_of
-from .errors import InputError
+from .planar import Boundary, cancel_pieces, trace_loops
+from .witness import winding_left_of
+from ..errors import InputError
 from .spatial import Grid
 
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
@@ -281,7 +282,7 @@ def build_fill_boundary(polygon, fill_rule):
 
     Examples
     --------
-    >>> from earclip_exact.inputs import read_polygon
+    >>> from earclip_exact.triangulator.inputs import read_polygon
     >>> bow_tie = read_polygon([[(0, 0), (2, 2), (2, 0), (0, 2)]])
     >>> b = build_fill_boundary(bow_tie, "nonzero")
     >>> b.new_points

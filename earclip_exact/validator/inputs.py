@@ -12,7 +12,7 @@ import numpy as np
 
 from predicates import PredicateInputError, to_fraction
 
-from .errors import InputError
+from ..errors import InputError
 
 _FLOAT_EXACT_INT = 2 ** 53  # every integer of smaller magnitude is exact in float64
 

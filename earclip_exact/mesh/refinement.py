@@ -64,8 +64,8 @@ import numpy as np
 
 from predicates import Sign, incircle, orient2d
 
-from .errors import InputError
-from .result import Triangulation
+from ..errors import InputError
+from ..result import Triangulation
 
 POSITIVE = Sign.POSITIVE
 ZERO = Sign.ZERO

@@ -2,7 +2,7 @@
 
 The triangles are validated first, and their defects are highlighted with a legend.
 """
-from .errors import InputError
+from ..errors import InputError
 
 
 def add_parser(subparsers):
@@ -23,8 +23,8 @@ def add_parser(subparsers):
 
 def run(args):
     import sys
-    from .cmd_validate import load_rings, load_triangles
-    from .render import render_svg
+    from .validate import load_rings, load_triangles
+    from ..io.render import render_svg
     rings = load_rings(args.polygon)
     triangles, vertices = load_triangles(args.triangles) if args.triangles else (None, None)
     if args.width < 50:

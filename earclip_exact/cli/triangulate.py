@@ -2,9 +2,9 @@
 import sys
 import time
 
-from .errors import InputError
-from .api import FILL_RULES
-from .formats import polygon_from_json, read_json, write_json
+from ..errors import InputError
+from ..api import FILL_RULES
+from ..io.formats import polygon_from_json, read_json, write_json
 
 
 def add_parser(subparsers):
@@ -34,19 +34,19 @@ def triangulation_document(result):
 
 
 def run(args):
-    from .api import triangulate
+    from ..api import triangulate
     polygon = polygon_from_json(read_json(args.input))
     started = time.perf_counter()
     print(f"triangulating {_vertex_count(polygon)} vertices ...", file=sys.stderr, flush=True)
     result = triangulate(polygon, fill_rule=args.fill_rule)
     if args.stats:
-        from .quality import format_report, quality_report
-        from .refine import refine
+        from ..mesh.quality import format_report, quality_report
+        from ..mesh.refinement import refine
         refined = refine(result)
         print(format_report(quality_report(result), quality_report(refined)), file=sys.stderr)
         result = refined if args.refine else result
     elif args.refine:
-        from .refine import refine
+        from ..mesh.refinement import refine
         result = refine(result)
     write_json(args.output, triangulation_document(result))
     if args.svg:
@@ -66,7 +66,7 @@ def _vertex_count(polygon):
 
 def write_svg(path, polygon, result):
     """Draw the rings and triangles to an SVG file."""
-    from .render import render_svg
+    from ..io.render import render_svg
     triangles = [[tuple(result.vertices[i]) for i in tri] for tri in result.triangles.tolist()]
     text = render_svg(_rings_of(polygon), triangles)
     try:

@@ -1,0 +1,6 @@
+"""Mesh tools on a finished triangulation: Lawson flips and point insertion (``refinement``), and
+the angle / aspect / edge-length report (``quality``, floats for people, no decisions).
+
+May import: ``predicates``' public API, ``earclip_exact.errors``, ``earclip_exact.result``,
+numpy and the standard library; never the triangulator's internals or the validator.
+"""

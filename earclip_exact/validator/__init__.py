@@ -1,0 +1,12 @@
+"""The validator: decides exactly whether triangles tile the region of rings (``validation``, whose
+docstring holds the soundness argument), with its own input reading (``inputs``), the 1-chain of
+triangle edges minus the boundary (``chain``), exact geometry and witnesses (``geometry``) and the
+linear proof that w <= 1 (``wellformed``).
+
+May import only: ``predicates``' public API, ``earclip_exact.errors``, numpy and the standard
+library. It shares no code with the triangulator, so that a bug in one cannot hide a bug in the
+other (``tests/test_import_graph.py`` checks it).
+"""
+from .validation import ValidationReport, check_triangulation, is_valid_triangulation, validate
+
+__all__ = ["ValidationReport", "check_triangulation", "is_valid_triangulation", "validate"]
