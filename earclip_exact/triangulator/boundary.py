@@ -23,28 +23,29 @@ more edges cross at one point, in and out alternately, w may stay in {0, 1}: the
 well formed, the crossing point is a corner the region needs, and it becomes a new vertex (the
 exact arrangement of ``fillrule.boundary_of_edges`` computes that boundary).
 
+The checks run in the compiled core (``csrc/boundary.hpp``, one exact sweep that splits edges at
+points and finds the first proper crossing, then cancelling, the alternation check, a second
+sweep for the base winding of each component, and tracing). This module keeps what runs only on
+rejection or on the rare inputs with crossings: the witness search and the error, and the exact
+arrangement for crossings (which need rational crossing points).
+
 A ring of zero signed area has no orientation and is taken as given (as in the validator): a
 degenerate one (all its pieces cancel) contributes nothing, and a figure eight whose lobes cancel
 in area is rejected wherever its lobes make w leave {0, 1}.
 """
-import functools
 from fractions import Fraction
 
 import numpy as np
-from predicates import orient2d, orient2d_batch
+from predicates import orient2d
 
 from ..errors import InvalidPolygonError
-from .candidates import box_box_pairs, iter_box_point_pairs
+from . import core
 from .fillrule import WindingOutOfRange, boundary_of_edges
-from .planar import Boundary, bounding_box, cancel_pieces, trace_loops
-from .spatial import Grid
-from .sweep import SweepInconsistent, first_crossing
-from .witness import edge_grid, find_witness, winding_at
+from .planar import Boundary
+from .witness import find_witness
 
 _EPS = 2.0 ** -53
 
-
-# ---------------------------------------------------------------------------- exact measures
 
 def ring_area_sign(xs, ys):
     """Sign (-1, 0, 1) of the exact signed area of a closed ring given by coordinate lists."""
@@ -75,40 +76,6 @@ def ring_area_sign(xs, ys):
         total += Fraction(xs[i]) * Fraction(ys[j]) - Fraction(xs[j]) * Fraction(ys[i])
     return (total > 0) - (total < 0)
 
-
-def _half_towards(c, q):
-    """_half of the direction c -> q, by comparisons only (a difference of a float and an int or
-    Fraction is rounded in Python; a comparison never is)."""
-    return 0 if q[1] > c[1] or (q[1] == c[1] and q[0] > c[0]) else 1
-
-
-def sort_around(center, neighbours, points):
-    """Return neighbour point ids sorted counter-clockwise by the direction center -> neighbour.
-
-    Directions start at angle 0 (the +x axis) inclusive; no two neighbours may point the same way.
-    """
-    def compare(p, q):
-        hp = _half_towards(points[center], points[p])
-        hq = _half_towards(points[center], points[q])
-        if hp != hq:
-            return hp - hq
-        return -int(orient2d(points[center], points[p], points[q]))
-
-    return sorted(neighbours, key=functools.cmp_to_key(compare))
-
-
-def segments_cross(a, b, c, d):
-    """True when the segments ab and cd cross properly (one common point, interior to both)."""
-    o1 = orient2d(a, b, c)
-    o2 = orient2d(a, b, d)
-    if o1 == 0 or o2 == 0 or o1 == o2:
-        return False
-    o3 = orient2d(c, d, a)
-    o4 = orient2d(c, d, b)
-    return o3 != 0 and o4 != 0 and o3 != o4
-
-
-# ---------------------------------------------------------------------------- the pipeline
 
 class _Rings:
     """Input rings cleaned of repeated points and oriented: outer counter-clockwise, holes clockwise."""
@@ -155,250 +122,104 @@ class _Rings:
         return order
 
 
-def split_at_points(edges, points):
-    """Split every edge at the points lying in its open interior; return the pieces and their origins."""
-    if not edges:
-        return [], []
-    if all(type(x) is float and type(y) is float for x, y in points):
-        inside = _points_inside_edges_batch(edges, points)
-    else:
-        inside = _points_inside_edges_scalar(edges, points)
-    pieces, origins = [], []
-    for k, (a, b) in enumerate(edges):
-        found = inside.get(k)
-        if found:
-            chain = [a] + sorted(set(found), key=lambda pid: points[pid], reverse=points[a] > points[b]) + [b]
-            for u, v in zip(chain, chain[1:]):
-                pieces.append((u, v))
-                origins.append(k)
-        else:
-            pieces.append((a, b))
-            origins.append(k)
-    return pieces, origins
-
-
-def _float_edges(edges, points):
-    """Float arrays of points, edge ends, edge start and end points, and edge boxes."""
-    xy = np.array(points, dtype=np.float64).reshape(-1, 2)
-    ends = np.array(edges, dtype=np.int64).reshape(-1, 2)
-    pa, pb = xy[ends[:, 0]], xy[ends[:, 1]]
-    boxes = np.column_stack([np.minimum(pa[:, 0], pb[:, 0]), np.minimum(pa[:, 1], pb[:, 1]),
-                             np.maximum(pa[:, 0], pb[:, 0]), np.maximum(pa[:, 1], pb[:, 1])])
-    return xy, ends, pa, pb, boxes
-
-
-def _points_inside_edges_batch(edges, points):
-    """{edge index: [point ids in its open interior]} for float points, decided by orient2d_batch."""
-    xy, ends, pa, pb, boxes = _float_edges(edges, points)
-    inside = {}
-    for edge_of, pid in iter_box_point_pairs(boxes, xy):
-        keep = (pid != ends[edge_of, 0]) & (pid != ends[edge_of, 1])
-        q = xy[pid]
-        box = boxes[edge_of]
-        keep &= (box[:, 0] <= q[:, 0]) & (q[:, 0] <= box[:, 2]) & (box[:, 1] <= q[:, 1]) & (q[:, 1] <= box[:, 3])
-        edge_of, pid = edge_of[keep], pid[keep]
-        on_line = orient2d_batch(pa[edge_of], pb[edge_of], xy[pid]) == 0
-        for k, p in zip(edge_of[on_line].tolist(), pid[on_line].tolist()):
-            if points[p] != points[edges[k][0]] and points[p] != points[edges[k][1]]:
-                inside.setdefault(k, []).append(p)
-    return inside
-
-
-def _points_inside_edges_scalar(edges, points):
-    """{edge index: [point ids in its open interior]} for exact points of any type."""
-    grid = Grid(*bounding_box(points), len(points))
-    for pid, (x, y) in enumerate(points):
-        grid.add_point(pid, x, y)
-    inside = {}
-    for k, (a, b) in enumerate(edges):
-        pa, pb = points[a], points[b]
-        x0, x1 = (pa[0], pb[0]) if pa[0] <= pb[0] else (pb[0], pa[0])
-        y0, y1 = (pa[1], pb[1]) if pa[1] <= pb[1] else (pb[1], pa[1])
-        for pid in grid.query_box(x0, y0, x1, y1):
-            p = points[pid]
-            if x0 <= p[0] <= x1 and y0 <= p[1] <= y1 and p != pa and p != pb:
-                if orient2d(pa, pb, p) == 0:
-                    inside.setdefault(k, []).append(pid)
-    return inside
-
-
-def find_crossing(edges, points):
-    """Return a pair of indices of edges that cross properly, or None.
-
-    Float points whose edges spread evenly over a grid are checked in one batch of candidate
-    pairs (numpy and ``orient2d_batch``); otherwise an exact sweep does it in near n log n.
-    """
-    if len(edges) < 2:
-        return None
-    if all(type(x) is float and type(y) is float for x, y in points):
-        found = _find_crossing_batch(edges, points)
-        if found is not False:
-            return found
-
-    def crosses(i, j):
-        (a, b), (c, d) = edges[i], edges[j]
-        return segments_cross(points[a], points[b], points[c], points[d])
-
-    try:
-        return first_crossing([(points[a], points[b]) for a, b in edges], crosses)
-    except SweepInconsistent:
-        return find_crossing_by_grid(edges, points)
-
-
-def _find_crossing_batch(edges, points):
-    """find_crossing by grid candidate pairs decided with orient2d_batch; False if too crowded."""
-    xy, ends, pa, pb, boxes = _float_edges(edges, points)
-    pairs = box_box_pairs(boxes)
-    if pairs is None:
-        return False
-    i, j = pairs
-    a, b, c, d = ends[i, 0], ends[i, 1], ends[j, 0], ends[j, 1]
-    keep = (a != c) & (a != d) & (b != c) & (b != d)  # edges sharing an end never cross properly
-    bi, bj = boxes[i], boxes[j]
-    keep &= ((bi[:, 0] <= bj[:, 2]) & (bj[:, 0] <= bi[:, 2])
-             & (bi[:, 1] <= bj[:, 3]) & (bj[:, 1] <= bi[:, 3]))
-    i, j, a, b, c, d = i[keep], j[keep], a[keep], b[keep], c[keep], d[keep]
-    if len(i) == 0:
-        return None
-    o1 = orient2d_batch(xy[a], xy[b], xy[c])
-    o2 = orient2d_batch(xy[a], xy[b], xy[d])
-    o3 = orient2d_batch(xy[c], xy[d], xy[a])
-    o4 = orient2d_batch(xy[c], xy[d], xy[b])
-    crossing = np.flatnonzero((o1 * o2 < 0) & (o3 * o4 < 0))
-    if len(crossing) == 0:
-        return None
-    k = int(crossing[0])
-    return int(i[k]), int(j[k])
-
-
-def find_crossing_by_grid(edges, points):
-    """Return a pair of indices of edges that cross properly, or None (candidate pairs by grid)."""
-    if len(edges) < 2:
-        return None
-    grid = Grid(*bounding_box(points), len(edges))
-    for k, (a, b) in enumerate(edges):
-        pa, pb = points[a], points[b]
-        grid.add_box(k, min(pa[0], pb[0]), min(pa[1], pb[1]), max(pa[0], pb[0]), max(pa[1], pb[1]))
-    for bucket in grid.cells.values():
-        if len(bucket) < 2:
-            continue
-        for i in range(len(bucket)):
-            a, b = edges[bucket[i]]
-            pa, pb = points[a], points[b]
-            for j in range(i + 1, len(bucket)):
-                c, d = edges[bucket[j]]
-                if a == c or a == d or b == c or b == d:
-                    continue
-                pc, pd = points[c], points[d]
-                if (max(pa[0], pb[0]) < min(pc[0], pd[0]) or max(pc[0], pd[0]) < min(pa[0], pb[0])
-                        or max(pa[1], pb[1]) < min(pc[1], pd[1])
-                        or max(pc[1], pd[1]) < min(pa[1], pb[1])):
-                    continue
-                if segments_cross(pa, pb, pc, pd):
-                    return bucket[i], bucket[j]
-    return None
-
-
-def _components(edges, count):
-    """Union-find labels of point ids connected by edges."""
-    parent = list(range(count))
-
-    def find(x):
-        while parent[x] != x:
-            parent[x] = parent[parent[x]]
-            x = parent[x]
-        return x
-
-    for a, b in edges:
-        ra, rb = find(a), find(b)
-        if ra != rb:
-            parent[max(ra, rb)] = min(ra, rb)
-    return [find(x) for x in range(count)]
-
 
 def build_boundary(polygon):
-    """Compute the oriented boundary of the region of `polygon` (a PolygonInput) under the strict rule.
+    """The oriented boundary of the region of `polygon` (a PolygonInput) under the strict rule.
+
+    Point ids of the result are input vertex indices (the smallest one at each point), so
+    ``points`` lists every input vertex and ``representative`` is the identity, plus the new
+    points of a crossing of three or more edges.
 
     Raises
     ------
     InvalidPolygonError
         When the winding number is outside {0, 1} somewhere.
     """
+    result = core.boundary_strict(polygon, ring_area_sign)
+    if not core.is_failure(result):
+        n = len(polygon.xs)
+        return Boundary(list(zip(polygon.xs, polygon.ys)), list(range(n)), result)
+    return boundary_after_failure(polygon, result)
+
+
+def boundary_after_failure(polygon, failure):
+    """What a failed core pre-pass means: raise InvalidPolygonError with an exact witness, or,
+    for a crossing of three or more edges that keeps w in {0, 1}, return the boundary of the exact
+    arrangement (the crossing point a new vertex)."""
+    status, where, message = failure
+    if status == core.INTERNAL:
+        raise AssertionError(f"internal error in the compiled boundary pre-pass: {message} {where}")
     rings = _Rings(polygon)
     points = rings.points
-    pieces, origins = split_at_points(rings.edges, points)
-    net = cancel_pieces(pieces)
+    xs, ys = polygon.xs, polygon.ys
 
-    def fail(reason, bases, edge_ids):
+    def vertex(i):
+        return (xs[i], ys[i])
+
+    def fail(reason, bases, origins):
         found = find_witness(bases, rings.edges, points)
-        if found is None:  # cannot happen: the checks above only fail where w leaves {0, 1}
+        if found is None:  # cannot happen: the checks only fail where w leaves {0, 1}
             raise AssertionError(f"no witness found for an ill-formed polygon ({reason})")
         witness, w = found
-        origin = sorted({rings.edge_origin[k] for k in edge_ids})
+        origin = sorted({_origin_of(polygon, i) for i in origins})
         raise InvalidPolygonError(reason, witness, w, rings=sorted({r for r, _ in origin}),
                                   edges=origin)
 
-    for (u, v), m in net.items():
-        if abs(m) >= 2:
-            mid = ((Fraction(points[u][0]) + Fraction(points[v][0])) / 2,
-                   (Fraction(points[u][1]) + Fraction(points[v][1])) / 2)
-            fail("edges overlap in the same direction (rings overlap)", [mid],
-                 [origins[k] for k, (a, b) in enumerate(pieces) if {a, b} == {u, v}])
-    edges = [(u, v) if m > 0 else (v, u) for (u, v), m in sorted(net.items())]
-    crossing = find_crossing(edges, points)
-    if crossing is not None:
-        (a, b), (c, d) = edges[crossing[0]], edges[crossing[1]]
-        pa, pb, pc, pd = (tuple(map(Fraction, points[q])) for q in (a, b, c, d))
-        rx, ry = pb[0] - pa[0], pb[1] - pa[1]
-        sx, sy = pd[0] - pc[0], pd[1] - pc[1]
-        t = ((pc[0] - pa[0]) * sy - (pc[1] - pa[1]) * sx) / (rx * sy - ry * sx)
-        x = (pa[0] + t * rx, pa[1] + t * ry)
-        involved = [origins[k] for k, (p, q) in enumerate(pieces) if {p, q} in ({a, b}, {c, d})]
-        if find_witness([x], rings.edges, points) is not None:
-            fail("edges cross", [x], involved)
-        # Three or more edges through one point, alternating in and out: w stays in {0, 1}
-        # there, and the region needs the crossing point as a vertex of its own. The exact
-        # arrangement finds every crossing; any other place where w leaves {0, 1} is reported.
-        try:
-            return boundary_of_edges(list(points), list(rings.representative), list(rings.edges),
-                                     len(polygon.xs), "positive", strict=True)
-        except WindingOutOfRange as bad:
-            mid = ((Fraction(bad.start[0]) + Fraction(bad.end[0])) / 2,
-                   (Fraction(bad.start[1]) + Fraction(bad.end[1])) / 2)
-            fail("edges cross or overlap", [mid], involved)
-    outgoing = {}
-    incoming = {}
-    for a, b in edges:
-        outgoing.setdefault(a, []).append(b)
-        incoming.setdefault(b, []).append(a)
-    around = {}
-    for v in set(outgoing) | set(incoming):
-        outs = outgoing.get(v, [])
-        ins = incoming.get(v, [])
-        order = sort_around(v, outs + ins, points)
-        kinds = [n in outs for n in order]  # neighbours are distinct: no two edges overlap
-        if len(outs) != len(ins) or any(kinds[i] == kinds[i - 1] for i in range(len(kinds))):
-            fail("the boundary winds more than once around a vertex", [points[v]],
-                 [origins[k] for k, (a, b) in enumerate(pieces) if v in (a, b)])
-        around[v] = (order, kinds)
-    labels = _components(edges, len(points))
-    lowest = {}
-    for v in around:
-        r = labels[v]
-        if r not in lowest or points[v] < points[lowest[r]]:
-            lowest[r] = v
-    grid = edge_grid(edges, points) if len(lowest) > 1 else None
-    for r, v in sorted(lowest.items()):
-        order, kinds = around[v]
-        # order starts at angle 0; the first edge counter-clockwise from the -x direction is the
-        # first one in the lower half-plane, or order[0] when none lies there.
-        p = points[v]
-        lower = [i for i, n in enumerate(order) if _half_towards(p, points[n])]
-        first = lower[0] if lower else 0
-        w_left = winding_at(points[v], edges, points, grid) if grid is not None else 0
-        if w_left != (0 if kinds[first] else 1):
-            fail("a ring lies outside the outer ring or inside a hole, or rings overlap",
-                 [points[v]], [origins[k] for k, (a, b) in enumerate(pieces) if v in (a, b)])
-    return Boundary(points, rings.representative, trace_loops(edges, around))
+    if status == core.OVERLAP:
+        u, v = where[0], where[1]
+        fail(message, [core.midpoint(vertex(u), vertex(v))], where[2:])
+    if status in (core.ALTERNATION, core.BASE_WINDING):
+        p = vertex(where[0])
+        fail(message, [p], _edges_through(polygon, p))
+    if status != core.CROSSING:
+        raise AssertionError(f"unexpected status {status} from the compiled pre-pass: {message}")
+    a, b, c, d = (tuple(map(Fraction, vertex(i))) for i in where[:4])
+    x = _crossing_point(a, b, c, d)
+    involved = list(where[4:6])
+    if find_witness([x], rings.edges, points) is not None:
+        fail("edges cross", [x], involved)
+    # Three or more edges through one point, alternating in and out: w stays in {0, 1} there,
+    # and the region needs the crossing point as a vertex of its own. The exact arrangement
+    # finds every crossing; any other place where w leaves {0, 1} is reported.
+    try:
+        return boundary_of_edges(list(points), list(rings.representative), list(rings.edges),
+                                 len(polygon.xs), "positive", strict=True)
+    except WindingOutOfRange as bad:
+        fail("edges cross or overlap", [core.midpoint(bad.start, bad.end)], involved)
 
 
+def _crossing_point(pa, pb, pc, pd):
+    """The exact common point of two segments that cross properly."""
+    rx, ry = pb[0] - pa[0], pb[1] - pa[1]
+    sx, sy = pd[0] - pc[0], pd[1] - pc[1]
+    t = ((pc[0] - pa[0]) * sy - (pc[1] - pa[1]) * sx) / (rx * sy - ry * sx)
+    return (pa[0] + t * rx, pa[1] + t * ry)
+
+
+def _origin_of(polygon, i):
+    """(ring, edge index within the ring as given) of the input edge starting at vertex i."""
+    starts = polygon.ring_starts
+    lo, hi = 0, len(starts) - 2
+    while lo < hi:  # the last ring starting at or before i
+        mid = (lo + hi + 1) // 2
+        if starts[mid] <= i:
+            lo = mid
+        else:
+            hi = mid - 1
+    return (lo, i - starts[lo])
+
+
+def _edges_through(polygon, p):
+    """Input vertex indices of the input edges whose closed segment contains point p."""
+    xs, ys = polygon.xs, polygon.ys
+    found = []
+    for ring in range(polygon.ring_count):
+        indices = list(polygon.ring_range(ring))
+        for k, i in enumerate(indices):
+            j = indices[(k + 1) % len(indices)]
+            a, b = (xs[i], ys[i]), (xs[j], ys[j])
+            if a == b:
+                continue
+            if (min(a, b) <= p <= max(a, b)) and orient2d(a, b, p) == 0:
+                found.append(i)
+    return found

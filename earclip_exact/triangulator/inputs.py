@@ -35,7 +35,7 @@ class PolygonInput:
     def float_xy(self):
         """The (n, 2) float64 coordinates when every one is a Python float in the core's safe
         domain (0 or magnitude in [2^-200, 2^200]); None when the exact path is needed."""
-        from .triangulator.core import float_points
+        from .core import float_points
         return float_points(self.xs, self.ys)
 
     @property
