@@ -12,8 +12,8 @@ from pathlib import Path
 from setuptools import Extension, setup
 
 # -ffp-contract=off: a fused multiply-add would break the exact error terms of Two_Product.
-COMPILE = ["-std=c++17", "-ffp-contract=off", "-fno-fast-math", "-fvisibility=hidden"]
-LINK = []
+COMPILE = ["-std=c++17", "-ffp-contract=off", "-fno-fast-math", "-fvisibility=hidden", "-pthread"]
+LINK = ["-pthread"]
 if os.environ.get("EARCLIP_SANITIZE") == "1":
     COMPILE += ["-O1", "-g", "-fno-omit-frame-pointer", "-fsanitize=address,undefined",
                 "-fno-sanitize-recover=undefined", "-UNDEBUG"]

@@ -120,10 +120,19 @@ def _finish(polygon, boundary):
     for start in starts:
         triangles.extend((rep[a], rep[b], rep[c])
                          for a, b, c in clip_ring(linked, start, boundary.points))
-    points = list(zip(polygon.xs, polygon.ys)) + list(boundary.new_points)
-    vertices = np.array([(to_float(x), to_float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
     array = np.array(triangles, dtype=np.int64).reshape(-1, 3)
-    return Triangulation(vertices, array, points, len(polygon.xs))
+    return _result(polygon, array, boundary.new_points)
+
+
+def _result(polygon, triangles, new_points=()):
+    """The Triangulation over the input vertices (then any new points) of `polygon`."""
+    xy = polygon.exact_float_xy()
+    n = len(polygon.ring_starts) and polygon.ring_starts[-1]
+    if xy is not None and not new_points:
+        return Triangulation(xy, triangles, None, n)  # the float array is exact
+    points = list(zip(polygon.xs, polygon.ys)) + list(new_points)
+    vertices = np.array([(to_float(x), to_float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
+    return Triangulation(vertices, triangles, points, n)
 
 
 def _flat_rings(vertices, holes, dim):

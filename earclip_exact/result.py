@@ -24,15 +24,19 @@ class Triangulation:
         self.vertices = vertices
         self.triangles = triangles
         self.n_input = n_input
-        self._points = points  # exact coordinates, one pair per vertex, as exact Python numbers
+        # Exact coordinates, one pair per vertex, as exact Python numbers; None when `vertices`
+        # holds every vertex exactly (float input), in which case they are made on first use.
+        self._points = points
 
     @property
     def exact_vertices(self):
-        return [(Fraction(x), Fraction(y)) for x, y in self._points]
+        return [(Fraction(x), Fraction(y)) for x, y in self.points]
 
     @property
     def points(self):
-        """Every vertex as a pair of exact Python numbers (float, int or Fraction), cheap to access."""
+        """Every vertex as a pair of exact Python numbers (float, int or Fraction)."""
+        if self._points is None:
+            self._points = [tuple(row) for row in self.vertices.tolist()]
         return self._points
 
     def __len__(self):

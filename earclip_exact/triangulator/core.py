@@ -131,3 +131,23 @@ def boundary_strict(polygon, area_sign):
 
 def midpoint(p, q):
     return ((Fraction(p[0]) + Fraction(q[0])) / 2, (Fraction(p[1]) + Fraction(q[1])) / 2)
+
+
+def triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads=1):
+    """The strict pipeline on many float64 polygons at once, on `threads` native threads.
+
+    ``coords`` (N, 2) float64, ``ring_offsets`` (R + 1) into coords, ``polygon_offsets`` (P + 1)
+    into rings (the layout of ``shapely.to_ragged_array``); the first ring of each polygon is its
+    outer ring. Returns ``(triangles, triangle_offsets, status)``: int64 (M, 3) indices local to
+    each polygon's own vertex block, int64 (P + 1), int8 (P) with 0 = triangulated and 1 = not
+    handled natively (outside the safe domain, not well formed, a crossing of three edges): the
+    caller runs ``triangulate`` on those for the exact result or the typed error. Each polygon is
+    computed alone by the same code as ``triangulate``, so the result does not depend on the
+    thread count.
+    """
+    coords = np.ascontiguousarray(coords, dtype=np.float64)
+    tri, offsets, status = _core.triangulate_many_f64(
+        coords, np.ascontiguousarray(ring_offsets, dtype=np.int64),
+        np.ascontiguousarray(polygon_offsets, dtype=np.int64), int(threads))
+    return (np.frombuffer(tri, dtype=np.int64).reshape(-1, 3), np.frombuffer(offsets, dtype=np.int64),
+            np.frombuffer(status, dtype=np.int8))

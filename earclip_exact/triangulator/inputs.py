@@ -26,17 +26,41 @@ class PolygonInput:
         For each ring, True when it is the outer boundary of its polygon.
     """
 
-    def __init__(self, xs, ys, ring_starts, is_outer):
-        self.xs = xs
-        self.ys = ys
+    def __init__(self, xs, ys, ring_starts, is_outer, xy=None):
+        self._xs = xs
+        self._ys = ys
+        self._xy = xy  # (n, 2) float64 when every coordinate came as a float: xs, ys made lazily
         self.ring_starts = ring_starts
         self.is_outer = is_outer
 
+    @property
+    def xs(self):
+        if self._xs is None:
+            self._xs = self._xy[:, 0].tolist()
+        return self._xs
+
+    @property
+    def ys(self):
+        if self._ys is None:
+            self._ys = self._xy[:, 1].tolist()
+        return self._ys
+
     def float_xy(self):
-        """The (n, 2) float64 coordinates when every one is a Python float in the core's safe
-        domain (0 or magnitude in [2^-200, 2^200]); None when the exact path is needed."""
-        from .core import float_points
+        """The (n, 2) float64 coordinates when every one is a float in the core's safe domain
+        (0 or magnitude in [2^-200, 2^200]); None when the exact path is needed."""
+        from .core import float_points, in_safe_domain
+        if self._xy is not None:
+            return self._xy if in_safe_domain(self._xy) else None
         return float_points(self.xs, self.ys)
+
+    def exact_float_xy(self):
+        """The (n, 2) float64 coordinates when every coordinate is a float (so the array is exact),
+        else None."""
+        if self._xy is not None:
+            return self._xy
+        if all(type(v) is float for v in self.xs) and all(type(v) is float for v in self.ys):
+            return np.array([self.xs, self.ys], dtype=np.float64).T.reshape(-1, 2)
+        return None
 
     @property
     def ring_count(self):
@@ -85,7 +109,7 @@ def _ring_from_array(array, where, dims):
         if bad.any():
             row = int(np.flatnonzero(bad)[0])
             raise InputError(f"vertex {row} has a coordinate that is not finite: {array[row].tolist()}", where)
-        return values[:, 0].tolist(), values[:, 1].tolist()
+        return values
     if array.dtype.kind in "iu":
         return ([_check_number(v, where) for v in array[:, 0].tolist()],
                 [_check_number(v, where) for v in array[:, 1].tolist()])
@@ -112,20 +136,23 @@ def _ring_from_sequence(ring, where, dims):
     return xs, ys
 
 
+_PAIR_TYPES = (list, tuple)
+
+
 def _read_ring(ring, where, dims):
     if isinstance(ring, np.ndarray):
         return _ring_from_array(ring, where, dims)
     if isinstance(ring, (str, bytes, dict, set, frozenset)) or not hasattr(ring, "__iter__"):
         raise InputError(f"a ring must be a sequence of (x, y) points, got {type(ring).__name__}", where)
     ring = list(ring)
-    if ring and all(type(p) is list and len(p) == 2 and type(p[0]) is float and type(p[1]) is float
-                    for p in ring):
+    if ring and all(type(p) in _PAIR_TYPES and len(p) == 2 and type(p[0]) is float
+                    and type(p[1]) is float for p in ring):
         array = np.array(ring, dtype=np.float64)
         bad = ~np.isfinite(array).all(axis=1)
         if bad.any():
             row = int(np.flatnonzero(bad)[0])
             raise InputError(f"vertex {row} has a coordinate that is not finite: {ring[row]!r}", where)
-        return array[:, 0].tolist(), array[:, 1].tolist()
+        return array
     return _ring_from_sequence(ring, where, dims)
 
 
@@ -170,16 +197,26 @@ def read_polygon(polygon):
         if isinstance(polygon, (str, bytes)) or not hasattr(polygon, "__iter__"):
             raise InputError(f"expected a list of rings, got {type(polygon).__name__}")
         polygons = [list(polygon)]
-    xs, ys, starts, is_outer = [], [], [0], []
+    parts, starts, is_outer = [], [0], []
     ring_index = 0
     for rings in polygons:
         if isinstance(rings, (str, bytes)) or not hasattr(rings, "__iter__"):
             raise InputError(f"a polygon must be a list of rings, got {type(rings).__name__}")
         for k, ring in enumerate(rings):
-            rx, ry = _read_ring(ring, f"ring {ring_index}", dims)
-            xs.extend(rx)
-            ys.extend(ry)
-            starts.append(len(xs))
+            part = _read_ring(ring, f"ring {ring_index}", dims)
+            parts.append(part)
+            starts.append(starts[-1] + len(part if isinstance(part, np.ndarray) else part[0]))
             is_outer.append(k == 0)
             ring_index += 1
+    if all(isinstance(part, np.ndarray) for part in parts):  # floats only: one exact array
+        xy = np.concatenate(parts) if parts else np.empty((0, 2), dtype=np.float64)
+        return PolygonInput(None, None, starts, is_outer, xy=np.ascontiguousarray(xy))
+    xs, ys = [], []
+    for part in parts:
+        if isinstance(part, np.ndarray):
+            xs.extend(part[:, 0].tolist())
+            ys.extend(part[:, 1].tolist())
+        else:
+            xs.extend(part[0])
+            ys.extend(part[1])
     return PolygonInput(xs, ys, starts, is_outer)

@@ -16,7 +16,10 @@
 #include <exception>
 #include <limits>
 #include <new>
+#include <algorithm>
+#include <atomic>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "boundary.hpp"
@@ -462,6 +465,143 @@ PyObject* boundary_exact(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
                [&] { return loops_to_tuple(loops); });
 }
 
+// One polygon of a batch through the strict pipeline; false when it is not handled natively
+// (outside the safe domain, not well formed, anything the caller must look at polygon by
+// polygon), in which case the caller runs `triangulate` on it for the exact result or error.
+bool triangulate_one(const double* xy, std::int64_t n, const std::int64_t* ring_starts,
+                     Index ring_count, std::vector<eec::Triangle>& out) {
+    for (std::int64_t k = 0; k < 2 * n; ++k)
+        if (!shewchuk::in_safe_domain(xy[k])) return false;
+    std::vector<std::uint8_t> outer(static_cast<size_t>(ring_count), 0);
+    if (ring_count > 0) outer[0] = 1;
+    eec::RingInput in{ring_starts, ring_count, outer.data(), nullptr};
+    eec::FloatPoints pts(xy, static_cast<Index>(n));
+    try {
+        eec::BoundaryLoops loops = eec::build_boundary(pts, in);
+        out = eec::triangulate_loops(pts, loops.points, loops.offsets);
+    } catch (const eec::CoreFailure&) {
+        out.clear();
+        return false;
+    }
+    return true;
+}
+
+// triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads)
+//   -> (triangles, triangle_offsets, status): int64 triples local to each polygon's vertex block,
+//      int64 (P + 1), int8 (P) with 0 = triangulated, 1 = not handled natively.
+PyObject* triangulate_many_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 4) {
+        PyErr_SetString(PyExc_TypeError,
+                        "triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads)");
+        return nullptr;
+    }
+    Buffer xy, rb, pb;
+    if (!xy.read(args[0], 'd', "coords") || !rb.read(args[1], 'q', "ring_offsets") ||
+        !pb.read(args[2], 'q', "polygon_offsets"))
+        return nullptr;
+    long threads = PyLong_AsLong(args[3]);
+    if (threads == -1 && PyErr_Occurred()) return nullptr;
+    if (threads < 1) threads = 1;
+    if (xy.count() % 2) {
+        PyErr_SetString(PyExc_ValueError, "coords: expected an (n, 2) array");
+        return nullptr;
+    }
+    const std::int64_t n = xy.count() / 2;
+    const std::int64_t* ro = rb.int64s();
+    const std::int64_t* po = pb.int64s();
+    const Py_ssize_t R = rb.count() - 1, P = pb.count() - 1;
+    if (R < 0 || P < 0 || ro[0] != 0 || ro[R] != n || po[0] != 0 || po[P] != R) {
+        PyErr_SetString(PyExc_ValueError,
+                        "ring_offsets must run from 0 to len(coords) and polygon_offsets from 0 to the ring count");
+        return nullptr;
+    }
+    for (Py_ssize_t k = 1; k <= R; ++k)
+        if (ro[k] < ro[k - 1]) {
+            PyErr_SetString(PyExc_ValueError, "ring_offsets must not decrease");
+            return nullptr;
+        }
+    for (Py_ssize_t k = 1; k <= P; ++k)
+        if (po[k] < po[k - 1]) {
+            PyErr_SetString(PyExc_ValueError, "polygon_offsets must not decrease");
+            return nullptr;
+        }
+    for (Py_ssize_t p = 0; p < P; ++p)
+        if (ro[po[p + 1]] - ro[po[p]] > max_points) {
+            PyErr_SetString(PyExc_ValueError, "a polygon has too many vertices for the core");
+            return nullptr;
+        }
+    std::vector<std::vector<eec::Triangle>> results(static_cast<size_t>(P));
+    std::vector<std::int8_t> status(static_cast<size_t>(P), 0);
+    bool no_memory = false;
+    auto work = [&](std::atomic<Py_ssize_t>& next, std::atomic<bool>& oom) {
+        std::vector<std::int64_t> starts;
+        constexpr Py_ssize_t chunk = 16;
+        for (;;) {
+            Py_ssize_t first = next.fetch_add(chunk);
+            if (first >= P) return;
+            Py_ssize_t last = std::min<Py_ssize_t>(first + chunk, P);
+            for (Py_ssize_t p = first; p < last; ++p) {
+                try {
+                    std::int64_t base = ro[po[p]];
+                    starts.clear();
+                    for (std::int64_t r = po[p]; r <= po[p + 1]; ++r) starts.push_back(ro[r] - base);
+                    bool ok = triangulate_one(xy.doubles() + 2 * base, ro[po[p + 1]] - base,
+                                              starts.data(),
+                                              static_cast<Index>(po[p + 1] - po[p]),
+                                              results[static_cast<size_t>(p)]);
+                    status[static_cast<size_t>(p)] = ok ? 0 : 1;
+                } catch (const std::bad_alloc&) {
+                    oom = true;
+                    status[static_cast<size_t>(p)] = 1;
+                } catch (...) {
+                    status[static_cast<size_t>(p)] = 1;
+                }
+            }
+        }
+    };
+    PyThreadState* saved = PyEval_SaveThread();
+    {
+        std::atomic<Py_ssize_t> next{0};
+        std::atomic<bool> oom{false};
+        std::vector<std::thread> pool;
+        long extra = std::min<long>(threads, std::max<Py_ssize_t>(P / 16, 1)) - 1;
+        try {
+            for (long t = 0; t < extra; ++t) pool.emplace_back(work, std::ref(next), std::ref(oom));
+        } catch (...) {
+            // fewer threads than asked: the calling thread does the rest
+        }
+        work(next, oom);
+        for (auto& t : pool) t.join();
+        no_memory = oom;
+    }
+    PyEval_RestoreThread(saved);
+    if (no_memory) return PyErr_NoMemory();
+    std::vector<std::int64_t> offsets(static_cast<size_t>(P) + 1, 0);
+    for (Py_ssize_t p = 0; p < P; ++p)
+        offsets[p + 1] = offsets[p] + static_cast<std::int64_t>(results[p].size());
+    PyObject* tri = PyBytes_FromStringAndSize(nullptr, static_cast<Py_ssize_t>(offsets[P] * 24));
+    if (!tri) return nullptr;
+    auto* dst = reinterpret_cast<std::int64_t*>(PyBytes_AS_STRING(tri));
+    for (Py_ssize_t p = 0; p < P; ++p) {
+        for (const eec::Triangle& t : results[p]) {
+            *dst++ = t.a;
+            *dst++ = t.b;
+            *dst++ = t.c;
+        }
+        std::vector<eec::Triangle>().swap(results[p]);
+    }
+    PyObject* off = int64_bytes(offsets.data(), offsets.size());
+    PyObject* st = off ? PyBytes_FromStringAndSize(reinterpret_cast<const char*>(status.data()),
+                                                   static_cast<Py_ssize_t>(status.size()))
+                       : nullptr;
+    if (!st) {
+        Py_DECREF(tri);
+        Py_XDECREF(off);
+        return nullptr;
+    }
+    return Py_BuildValue("(NNN)", tri, off, st);
+}
+
 #define FASTCALL(f) reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)(void)>(f))
 
 PyMethodDef methods[] = {
@@ -481,6 +621,8 @@ PyMethodDef methods[] = {
      "triangulate_f64(xy, ring_starts, is_outer) -> bytes | (status, where, message)"},
     {"triangulate_exact", FASTCALL(triangulate_exact), METH_FASTCALL,
      "triangulate_exact(approx, ranks, ring_starts, is_outer, area_signs, orient, incircle)"},
+    {"triangulate_many_f64", FASTCALL(triangulate_many_f64), METH_FASTCALL,
+     "triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads) -> (triangles, triangle_offsets, status)"},
     {nullptr, nullptr, 0, nullptr}};
 
 PyModuleDef module_def = {PyModuleDef_HEAD_INIT, "_core",
