@@ -5,11 +5,10 @@ import numpy as np
 from predicates import to_float
 
 from .boundary import build_boundary
-from .bridge import bridge_holes
-from .clip import clip_ring
 from .errors import InputError
 from .inputs import read_polygon
 from .result import Triangulation
+from .triangulator.core import triangulate_loops
 
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
@@ -114,15 +113,11 @@ def _check_options(fill_rule, refine):
 
 
 def _finish(polygon, boundary):
-    linked, starts = bridge_holes(boundary)
-    rep = boundary.representative
-    triangles = []
-    for start in starts:
-        triangles.extend((rep[a], rep[b], rep[c])
-                         for a, b, c in clip_ring(linked, start, boundary.points))
+    triangles = triangulate_loops(boundary.points, boundary.loops)
+    rep = np.asarray(boundary.representative, dtype=np.int64)
     points = list(zip(polygon.xs, polygon.ys)) + list(boundary.new_points)
     vertices = np.array([(to_float(x), to_float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
-    array = np.array(triangles, dtype=np.int64).reshape(-1, 3)
+    array = rep[triangles].reshape(-1, 3)
     return Triangulation(vertices, array, points, len(polygon.xs))
 
 

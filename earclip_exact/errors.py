@@ -63,3 +63,30 @@ class TriangulationDefectError(EarclipError, ValueError):
     def __init__(self, defect):
         self.defect = defect
         super().__init__(str(defect))
+
+
+class InternalError(AssertionError):
+    """A bug in earclip_exact: an invariant of the triangulator failed (never expected).
+
+    Not an ``EarclipError``: no input is supposed to cause it. It carries what is needed to
+    reproduce it; please report it with ``points`` and ``loops``.
+
+    Attributes
+    ----------
+    stage : str
+        Where it failed (e.g. ``"core"``).
+    where : tuple of int
+        Point ids (or counts) that the failing check names.
+    points : list of tuple
+        The exact points handed to that stage.
+    loops : list of list of int
+        The loops of point ids handed to that stage.
+    """
+
+    def __init__(self, message, stage="core", where=(), points=None, loops=None):
+        self.stage = stage
+        self.where = tuple(where)
+        self.points = points
+        self.loops = loops
+        super().__init__(f"internal error in the {stage} (a bug, please report it with the input): "
+                         f"{message}" + (f"; at {list(self.where)}" if self.where else ""))

@@ -49,28 +49,53 @@ int compare_around(const P& pts, Index center, Index p, Index q) {
     return -pts.orient(center, p, q);
 }
 
-// Where direction apex -> d lies relative to the sector swept counter-clockwise from
-// apex -> first to apex -> second: +1 strictly inside, 0 on one of its two rays, -1 outside.
-// A sector of exactly pi or more is handled (first == second direction means the full turn).
+// For collinear apex, u, v (u, v != apex): true when u and v lie on the same ray from apex.
 template <class P>
-int locate_in_sector(const P& pts, Index d, Index apex, Index first, Index second) {
+bool same_direction(const P& pts, Index apex, Index u, Index v) {
+    return pts.compare_x(u, apex) == pts.compare_x(v, apex) &&
+           pts.compare_y(u, apex) == pts.compare_y(v, apex);
+}
+
+// Where direction apex -> d lies relative to the sector swept counter-clockwise from
+// apex -> first to apex -> second: +1 strictly inside, 0 on one of its two rays or at the apex
+// itself (d == apex), -1 outside. first and second differ from apex. When both rays point the
+// same way the sector is the full turn less that ray. The same answers as
+// predicates.derived.locate_in_sector: INSIDE +1, OUTSIDE -1, ON_FIRST / ON_SECOND / AT_APEX 0.
+//
+// The test is written over two probes so that it also serves a direction that is not a point
+// (the bridge's ray towards -x): side(u) is orient(apex, u, apex + direction) and along(u) tells
+// whether the direction is that of apex -> u (only asked when side(u) == 0).
+template <class P, class Side, class Along>
+int locate_direction_in_sector(const P& pts, Index apex, Index first, Index second,
+                               const Side& side, const Along& along) {
+    int of = side(first);
+    if (of == 0 && along(first)) return 0;
+    int os = side(second);
+    if (os == 0 && along(second)) return 0;
     int turn = pts.orient(apex, first, second);
-    int of = pts.orient(apex, first, d);
-    int os = pts.orient(apex, second, d);
-    auto same_ray = [&](Index u, int o) {
-        // d on the ray apex -> u: collinear and on the same side of apex
-        if (o != 0) return false;
-        return (pts.compare_x(d, apex) == pts.compare_x(u, apex)) &&
-               (pts.compare_y(d, apex) == pts.compare_y(u, apex));
-    };
-    if (same_ray(first, of) || same_ray(second, os)) return 0;
     if (turn > 0) return (of > 0 && os < 0) ? 1 : -1;  // convex sector
     if (turn < 0) return (of > 0 || os < 0) ? 1 : -1;  // reflex sector
-    // first and second collinear with apex: a straight angle, or the full turn
-    bool same_direction = (pts.compare_x(first, apex) == pts.compare_x(second, apex)) &&
-                          (pts.compare_y(first, apex) == pts.compare_y(second, apex));
-    if (same_direction) return 1;  // full turn minus the ray itself
-    return of > 0 ? 1 : -1;        // straight angle: the left side of apex -> first
+    // first and second collinear with apex: the full turn, or a straight angle
+    if (same_direction(pts, apex, first, second)) return 1;  // full turn less the ray
+    return of > 0 ? 1 : -1;  // straight angle: the half-plane left of apex -> first
+}
+
+template <class P>
+int locate_in_sector(const P& pts, Index d, Index apex, Index first, Index second) {
+    if (pts.same(d, apex)) return 0;  // AT_APEX
+    return locate_direction_in_sector(
+        pts, apex, first, second, [&](Index u) { return pts.orient(apex, u, d); },
+        [&](Index u) { return same_direction(pts, apex, u, d); });
+}
+
+// locate_in_sector for the direction -x (towards smaller x) from apex, which is not a point:
+// orient(apex, u, apex + (-1, 0)) = u.y - apex.y, and -x is the direction of apex -> u when u
+// has apex's y and a smaller x.
+template <class P>
+int locate_leftward_in_sector(const P& pts, Index apex, Index first, Index second) {
+    return locate_direction_in_sector(
+        pts, apex, first, second, [&](Index u) { return pts.compare_y(u, apex); },
+        [&](Index u) { return pts.compare_x(u, apex) < 0; });
 }
 
 }  // namespace eec
