@@ -2,7 +2,7 @@
 
 Two paths into the same C++ (``csrc/loops.hpp``), chosen per call:
 
-* every coordinate a Python float in Shewchuk's safe domain (0, or magnitude in
+* every coordinate a Python float (or an int below 2^53) in Shewchuk's safe domain (0, or magnitude in
   [2^-200, 2^200]): the points go in as one float64 array and the core decides everything with
   its own exact predicates, the GIL released;
 * anything else (integers beyond what a float holds, Fractions, rational crossing points, tiny
@@ -15,6 +15,7 @@ A failure inside the core comes back as a (status, where, message) tuple; here i
 are well formed by construction (the boundary pre-pass checked them).
 """
 import sys
+from itertools import chain
 
 import numpy as np
 from predicates import incircle, orient2d, to_float
@@ -25,6 +26,7 @@ from . import _core
 _SAFE_LO = 2.0 ** -200
 _SAFE_HI = 2.0 ** 200
 _FLOAT_MAX = sys.float_info.max
+_INT_EXACT = 2 ** 53
 
 # The core's status codes (points.hpp, enum Status).
 _STATUS = {1: "OVERLAP", 2: "CROSSING", 3: "ALTERNATION", 4: "BASE_WINDING", 5: "CALLBACK_ERROR",
@@ -78,14 +80,24 @@ def triangulate_loops(points, loops):
 
 
 def _float_array(points):
-    """The points as an (n, 2) float64 array when every coordinate is a float in the safe domain."""
-    if not all(type(x) is float and type(y) is float for x, y in points):
+    """The points as an (n, 2) float64 array when every coordinate is a float in the safe domain
+    (or an int that a float holds exactly); None otherwise."""
+    flat = list(chain.from_iterable(points))
+    kinds = set(map(type, flat))
+    if not kinds <= {float, int}:
         return None
-    xy = np.array(points, dtype=np.float64).reshape(-1, 2)
+    if int in kinds and not all(_is_double(v) for v in flat):
+        return None
+    xy = np.array(flat, dtype=np.float64).reshape(-1, 2)
     magnitude = np.abs(xy)
     if not np.all((magnitude == 0) | ((magnitude >= _SAFE_LO) & (magnitude <= _SAFE_HI))):
         return None
     return xy
+
+
+def _is_double(value):
+    """True for a Python float, or an int that a float holds exactly (|v| <= 2^53)."""
+    return type(value) is float or (type(value) is int and -_INT_EXACT <= value <= _INT_EXACT)
 
 
 def _approximate(value):

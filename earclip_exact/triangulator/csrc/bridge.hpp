@@ -232,7 +232,7 @@ class Bridging {
         double t = (ym - ya) / (yb - ya);
         if (!(t >= 0 && t <= 1)) return floor_column;
         double g = ga + t * (gb - ga) - 2.0 - 2.0 * f.margin_x();
-        return std::max(floor_column, f.clamp_cell(g) - 1);
+        return std::max(floor_column, f.clamp_column(g) - 1);
     }
 
     // The first boundary hit of the ray from m towards -x: the cells of m's row, from m's
@@ -285,11 +285,9 @@ class Bridging {
             best = q;
             return false;
         };
-        f.walk_triangle(xs, ys, f.column(xp), f.column(xm), f.row(std::min(yp, ym)), f.row(std::max(yp, ym)),
-                        [&](std::int64_t c) {
-                            points_.scan_cell(c, [](Index) { return true; }, consider);
-                            return false;
-                        });
+        points_.scan(f.triangle(xs, ys, f.column(xp), f.column(xm), f.row(std::min(yp, ym)),
+                                f.row(std::max(yp, ym))),
+                     [](Index) { return true; }, consider);
         return best;
     }
 

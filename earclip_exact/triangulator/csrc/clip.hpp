@@ -199,12 +199,7 @@ class Clipper {
         };
         const double xs[3] = {pts_.approx_x(ia), pts_.approx_x(ib), pts_.approx_x(ic)};
         const double ys[3] = {pts_.approx_y(ia), pts_.approx_y(ib), pts_.approx_y(ic)};
-        Index found = NONE;
-        reflex_.frame.walk_triangle(xs, ys, [&](std::int64_t cell) {
-            found = reflex_.scan_cell(cell, keep, inside);
-            return found != NONE;
-        });
-        return found;
+        return reflex_.scan(reflex_.frame.triangle(xs, ys), keep, inside);
     }
 
     // Per-ring state: turns, the points visited more than once, the reflex grid, the queue.

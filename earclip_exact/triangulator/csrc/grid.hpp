@@ -17,12 +17,12 @@
 //   exact affine map into cell units and g the computed one. G maps the triangle onto the
 //   triangle of the images of its corners, and |g - G| <= e for every point (e: the
 //   approximation error of the coordinates, times the scale, plus a few roundings of values at
-//   most `side` in size, relative 2^-53 each). For q = sum l_k v_k in the triangle, g(q) is
+//   most the cell count in size, relative 2^-53 each). For q = sum l_k v_k in the triangle, g(q) is
 //   within e of G(q) = sum l_k G(v_k), which is within e of sum l_k g(v_k), a point of the
 //   computed triangle T'. So g(q) lies within 2e (per coordinate) of T': its column strip,
 //   widened by 2e, meets T' at a point whose height is within 2e of g(q)'s; the computed height
 //   range of T' over the strip is off by at most a few more roundings. M = 2^-8 + 2e is far more
-//   than all of it for float64 input (e < side * 2^-50 with side <= 2^16). For exact input the
+//   than all of it for float64 input (e < 2^-26: at most 2^24 columns and rows). For exact input the
 //   approximation error enters e; when that makes M a large part of a cell (huge or tiny
 //   numbers far from their spread), or is unknown (clamped values), the grid walks boxes.
 #ifndef EARCLIP_GRID_HPP
@@ -54,14 +54,29 @@ class GridFrame {
     // The grid spans [xmin, xmax] x [ymin, ymax] (approximations) with about count cells; err is
     // approximation_error() of the coordinates that will be mapped.
     void init(double xmin, double ymin, double xmax, double ymax, std::int64_t count, double err) {
-        double root = std::sqrt(static_cast<double>(std::max<std::int64_t>(count, 1)));
-        side_ = static_cast<Index>(std::min(root, 65536.0));
-        if (side_ < 1) side_ = 1;
         hx0_ = xmin * 0.5;
         hy0_ = ymin * 0.5;
         double width = xmax * 0.5 - hx0_, height = ymax * 0.5 - hy0_;
-        sx_ = width > 0 ? side_ / width : 0.0;
-        sy_ = height > 0 ? side_ / height : 0.0;
+        // about count cells, as near square as the box allows (a long thin box gets long thin
+        // cell counts, not long thin cells: a comb's teeth would otherwise share cells by the
+        // hundred)
+        double cells = static_cast<double>(std::max<std::int64_t>(count, 1));
+        double columns = 1, rows = 1;
+        if (width > 0 && height > 0) {
+            columns = std::sqrt(cells * (width / height));
+            columns = std::min(std::max(columns, 1.0), cells);
+            rows = std::max(1.0, cells / columns);
+        } else if (width > 0) {
+            columns = cells;
+        } else if (height > 0) {
+            rows = cells;
+        }
+        if (!(columns >= 1)) columns = 1;  // NaN from an overflowing ratio
+        if (!(rows >= 1)) rows = 1;
+        nx_ = static_cast<Index>(std::min(columns, 0x1p24));
+        ny_ = static_cast<Index>(std::min(rows, 0x1p24));
+        sx_ = width > 0 ? nx_ / width : 0.0;
+        sy_ = height > 0 ? ny_ / height : 0.0;
         if (!std::isfinite(sx_)) sx_ = 0.0;  // a width below the float range: one column
         if (!std::isfinite(sy_)) sy_ = 0.0;
         mx_ = 0x1p-8 + 2.0 * err * sx_;
@@ -69,16 +84,16 @@ class GridFrame {
         triangles_ = (mx_ < 0.5 && my_ < 0.5);  // false for NaN and infinity too
     }
 
-    Index side() const { return side_; }
-    std::int64_t cells() const { return static_cast<std::int64_t>(side_) * side_; }
+    Index columns() const { return nx_; }
+    Index rows() const { return ny_; }
+    std::int64_t cells() const { return static_cast<std::int64_t>(nx_) * ny_; }
     double gx(double x) const { return (x * 0.5 - hx0_) * sx_; }
     double gy(double y) const { return (y * 0.5 - hy0_) * sy_; }
-    Index clamp_cell(double v) const {
-        return v > 0 ? (v < side_ ? static_cast<Index>(v) : side_ - 1) : 0;
-    }
-    Index column(double x) const { return clamp_cell(gx(x)); }
-    Index row(double y) const { return clamp_cell(gy(y)); }
-    std::int64_t cell(Index i, Index j) const { return static_cast<std::int64_t>(i) * side_ + j; }
+    Index clamp_column(double v) const { return clamp(v, nx_); }
+    Index clamp_row(double v) const { return clamp(v, ny_); }
+    Index column(double x) const { return clamp_column(gx(x)); }
+    Index row(double y) const { return clamp_row(gy(y)); }
+    std::int64_t cell(Index i, Index j) const { return static_cast<std::int64_t>(i) * ny_ + j; }
     std::int64_t cell_of(double x, double y) const { return cell(column(x), row(y)); }
     double margin_x() const { return mx_; }
     bool walks_triangles() const { return triangles_; }
@@ -98,73 +113,109 @@ class GridFrame {
         return walk_cells(column(x0), column(x1), row(y0), row(y1), f);
     }
 
-    // Every cell that a point of the closed triangle (or segment, when two corners coincide)
-    // a, b, c can land in, restricted to the columns i0..i1 and rows j0..j1 (pass the box walk's
-    // ranges of any box known to hold the points that matter, or the whole grid).
-    template <class F>
-    bool walk_triangle(const double (&xs)[3], const double (&ys)[3], Index i0, Index i1,
-                       Index j0, Index j1, const F& f) const {
-        double X[3], Y[3];
-        double xlo = 0, xhi = 0, ylo_all = 0, yhi_all = 0;
-        for (int k = 0; k < 3; ++k) {
-            X[k] = gx(xs[k]);
-            Y[k] = gy(ys[k]);
-            xlo = k ? std::min(xlo, X[k]) : X[k];
-            xhi = k ? std::max(xhi, X[k]) : X[k];
-            ylo_all = k ? std::min(ylo_all, Y[k]) : Y[k];
-            yhi_all = k ? std::max(yhi_all, Y[k]) : Y[k];
+    // The cells that a point of the closed triangle (or segment, when two corners coincide)
+    // can land in, as a row range for each column first .. last: see the comment at the top.
+    // Restricted to columns i0..i1 and rows j0..j1 (the box walk's ranges of any box known to
+    // hold the points that matter, or the whole grid).
+    class TriangleWalk {
+       public:
+        TriangleWalk(const GridFrame& f, const double (&xs)[3], const double (&ys)[3], Index i0,
+                     Index i1, Index j0, Index j1)
+            : f_(f), j0_(j0), j1_(j1) {
+            double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
+            for (int k = 0; k < 3; ++k) {
+                X_[k] = f.gx(xs[k]);
+                Y_[k] = f.gy(ys[k]);
+                xlo = k ? std::min(xlo, X_[k]) : X_[k];
+                xhi = k ? std::max(xhi, X_[k]) : X_[k];
+                ylo = k ? std::min(ylo, Y_[k]) : Y_[k];
+                yhi = k ? std::max(yhi, Y_[k]) : Y_[k];
+            }
+            double mx = f.triangles_ ? f.mx_ : 0.0, my = f.triangles_ ? f.my_ : 0.0;
+            first = std::max(i0, f.clamp_column(xlo - mx));
+            last = std::min(i1, f.clamp_column(xhi + mx));
+            box_r0_ = std::max(j0, f.clamp_row(ylo - my));
+            box_r1_ = std::max(box_r0_ - 1, std::min(j1, f.clamp_row(yhi + my)));
+            // the box walk (monotone cells alone make it a superset), and for one column the
+            // rows are the box's anyway
+            by_box_ = !f.triangles_ || first >= last;
         }
-        if (!triangles_) {  // the box walk: monotone cells alone make it a superset
-            return walk_cells(std::max(i0, clamp_cell(xlo)), std::min(i1, clamp_cell(xhi)),
-                              std::max(j0, clamp_cell(ylo_all)), std::min(j1, clamp_cell(yhi_all)), f);
-        }
-        Index c0 = std::max(i0, clamp_cell(xlo - mx_)), c1 = std::min(i1, clamp_cell(xhi + mx_));
-        if (c0 == c1) {  // one column: its rows are the box's
-            return walk_cells(c0, c1, std::max(j0, clamp_cell(ylo_all - my_)),
-                              std::min(j1, clamp_cell(yhi_all + my_)), f);
-        }
-        const double inf = std::numeric_limits<double>::infinity();
-        for (Index i = c0; i <= c1; ++i) {
-            double lo = (i == 0) ? -inf : i - mx_;
-            double hi = (i == side_ - 1) ? inf : i + 1 + mx_;
+
+        Index first, last;  // the columns
+
+        // The rows r0 .. r1 of column i to visit; false when there are none.
+        bool rows(Index i, Index& r0, Index& r1) const {
+            if (by_box_) {
+                r0 = box_r0_, r1 = box_r1_;
+                return r0 <= r1;
+            }
+            const double inf = std::numeric_limits<double>::infinity();
+            double lo = (i == 0) ? -inf : i - f_.mx_;
+            double hi = (i == f_.nx_ - 1) ? inf : i + 1 + f_.mx_;
             double ylo = inf, yhi = -inf;
             for (int k = 0; k < 3; ++k) {
-                if (X[k] >= lo && X[k] <= hi) {
-                    ylo = std::min(ylo, Y[k]);
-                    yhi = std::max(yhi, Y[k]);
+                if (X_[k] >= lo && X_[k] <= hi) {
+                    ylo = std::min(ylo, Y_[k]);
+                    yhi = std::max(yhi, Y_[k]);
                 }
                 int l = (k + 1) % 3;
                 for (double bound : {lo, hi}) {  // where edge k, l crosses the strip's sides
-                    if ((X[k] < bound && X[l] > bound) || (X[k] > bound && X[l] < bound)) {
-                        double t = (bound - X[k]) / (X[l] - X[k]);
-                        double y = Y[k] + t * (Y[l] - Y[k]);
+                    if ((X_[k] < bound && X_[l] > bound) || (X_[k] > bound && X_[l] < bound)) {
+                        double t = (bound - X_[k]) / (X_[l] - X_[k]);
+                        double y = Y_[k] + t * (Y_[l] - Y_[k]);
                         ylo = std::min(ylo, y);
                         yhi = std::max(yhi, y);
                     }
                 }
             }
-            if (!(ylo <= yhi)) continue;  // the widened strip misses the triangle
-            Index r0 = std::max(j0, clamp_cell(ylo - my_)), r1 = std::min(j1, clamp_cell(yhi + my_));
+            if (!(ylo <= yhi)) return false;  // the widened strip misses the triangle
+            r0 = std::max(j0_, f_.clamp_row(ylo - f_.my_));
+            r1 = std::min(j1_, f_.clamp_row(yhi + f_.my_));
+            return r0 <= r1;
+        }
+
+       private:
+        const GridFrame& f_;
+        double X_[3], Y_[3];
+        Index j0_, j1_, box_r0_, box_r1_;
+        bool by_box_;
+    };
+
+    TriangleWalk triangle(const double (&xs)[3], const double (&ys)[3]) const {
+        return TriangleWalk(*this, xs, ys, 0, nx_ - 1, 0, ny_ - 1);
+    }
+    TriangleWalk triangle(const double (&xs)[3], const double (&ys)[3], Index i0, Index i1, Index j0,
+                          Index j1) const {
+        return TriangleWalk(*this, xs, ys, i0, i1, j0, j1);
+    }
+
+    // Calls f(cell) for every cell of the walk; stops when f returns true.
+    template <class F>
+    bool walk(const TriangleWalk& w, const F& f) const {
+        Index r0, r1;
+        for (Index i = w.first; i <= w.last; ++i) {
+            if (!w.rows(i, r0, r1)) continue;
             for (Index j = r0; j <= r1; ++j)
                 if (f(cell(i, j))) return true;
         }
         return false;
     }
 
-    template <class F>
-    bool walk_triangle(const double (&xs)[3], const double (&ys)[3], const F& f) const {
-        return walk_triangle(xs, ys, 0, side_ - 1, 0, side_ - 1, f);
-    }
-
    private:
-    Index side_ = 1;
+    static Index clamp(double v, Index count) {
+        return v > 0 ? (v < count ? static_cast<Index>(v) : count - 1) : 0;
+    }
+    Index nx_ = 1, ny_ = 1;
     double hx0_ = 0, hy0_ = 0, sx_ = 0, sy_ = 0, mx_ = 1, my_ = 1;
     bool triangles_ = false;
 };
 
 // Items that are points, each in the one cell of its point, in flat buckets (counted, then
 // filled: no per-cell allocation). Buckets can drop items for good (for sets that only shrink,
-// such as the ear clipper's reflex nodes).
+// such as the ear clipper's reflex nodes). A cell once empty stays empty, so empty cells are
+// skipped with "next non-empty cell" pointers (union-find with path halving, cells in column
+// order): a walk costs the non-empty cells and columns it meets, not the cells it spans (the
+// ear clipper's big triangles at a comb's base cross long emptied stretches again and again).
 class PointGrid {
    public:
     GridFrame frame;
@@ -185,6 +236,46 @@ class PointGrid {
         for (std::int64_t c = 0; c < cells; ++c) first_[c + 1] += first_[c];
         items_.resize(static_cast<std::size_t>(n));
         for (Index k = 0; k < n; ++k) items_[first_[cell_[k]] + live_[cell_[k]]++] = ids[k];
+        skip_.resize(static_cast<std::size_t>(cells) + 1);
+        for (std::int64_t c = 0; c <= cells; ++c) skip_[c] = (c < cells && live_[c] == 0) ? c + 1 : c;
+    }
+
+    // The first cell at or after c that may hold items (cells() when none).
+    std::int64_t next_nonempty(std::int64_t c) {
+        while (skip_[c] != c) {
+            skip_[c] = skip_[skip_[c]];
+            c = skip_[c];
+        }
+        return c;
+    }
+
+    // Like scan_cell over every cell of the walk, skipping the empty ones; returns the first id
+    // for which visit returns true, or NONE (-1).
+    template <class Keep, class Visit>
+    Index scan(const GridFrame::TriangleWalk& w, const Keep& keep, const Visit& visit) {
+        const std::int64_t ny = frame.rows(), cells = frame.cells();
+        Index r0, r1;
+        for (Index i = w.first; i <= w.last;) {
+            if (!w.rows(i, r0, r1)) {
+                ++i;
+                continue;
+            }
+            std::int64_t c = next_nonempty(frame.cell(i, r0));
+            if (c >= cells) break;
+            if (c / ny > i) {  // the rest of this column is empty: on to the next non-empty one
+                i = static_cast<Index>(c / ny);
+                continue;
+            }
+            std::int64_t end = frame.cell(i, r1);
+            while (c <= end) {
+                Index q = scan_cell(c, keep, visit);
+                if (q != -1) return q;
+                if (live_[c] == 0) skip_[c] = c + 1;
+                c = next_nonempty(c + 1);
+            }
+            i = std::max<Index>(i + 1, static_cast<Index>(std::min(c, cells - 1) / ny));
+        }
+        return -1;
     }
 
     // Calls visit(id) on the kept ids of one cell, dropping for good those that keep(id)
@@ -209,7 +300,7 @@ class PointGrid {
 
    private:
     std::vector<Index> first_, live_, items_;
-    std::vector<std::int64_t> cell_;
+    std::vector<std::int64_t> cell_, skip_;
 };
 
 // Items that are segments, each in every cell its walk visits; segments can be added later
@@ -222,7 +313,7 @@ class SegmentGrid {
 
     void add(Index item, double ax, double ay, double bx, double by) {
         const double xs[3] = {ax, bx, bx}, ys[3] = {ay, by, by};
-        frame.walk_triangle(xs, ys, [&](std::int64_t c) {
+        frame.walk(frame.triangle(xs, ys), [&](std::int64_t c) {
             item_.push_back(item);
             next_.push_back(head_[c]);
             head_[c] = static_cast<Index>(item_.size() - 1);
