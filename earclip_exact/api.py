@@ -4,12 +4,12 @@ from fractions import Fraction
 import numpy as np
 from predicates import to_float
 
-from .triangulator.boundary import build_boundary
-from .triangulator.bridge import bridge_holes
-from .triangulator.clip import clip_ring
+from .triangulator import core
+from .triangulator.boundary import boundary_after_failure, ring_area_sign
 from .errors import InputError
 from .triangulator.inputs import read_polygon
 from .result import Triangulation
+from .triangulator.core import triangulate_loops
 
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
@@ -72,11 +72,10 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
     _check_options(fill_rule, refine)
     polygon = read_polygon(rings)
     if fill_rule is None:
-        boundary = build_boundary(polygon)
+        result = _triangulate_strict(polygon)
     else:
         from .triangulator.fillrule import build_fill_boundary
-        boundary = build_fill_boundary(polygon, fill_rule)
-    result = _finish(polygon, boundary)
+        result = _finish(polygon, build_fill_boundary(polygon, fill_rule))
     points = None if points is None else list(points)
     if points:
         from .mesh.refinement import insert_points
@@ -113,14 +112,19 @@ def _check_options(fill_rule, refine):
         raise InputError(f"refine must be True or False, got {refine!r}")
 
 
+def _triangulate_strict(polygon):
+    """The strict rule: one call of the compiled pipeline; on a failure, the error with its
+    witness, or (three edges crossing at one point) the exact arrangement's boundary."""
+    raw = core.triangulate_strict(polygon, ring_area_sign)
+    if not core.is_failure(raw):
+        return _result(polygon, core.triangles_of(raw).copy())
+    return _finish(polygon, boundary_after_failure(polygon, raw))
+
+
 def _finish(polygon, boundary):
-    linked, starts = bridge_holes(boundary)
-    rep = boundary.representative
-    triangles = []
-    for start in starts:
-        triangles.extend((rep[a], rep[b], rep[c])
-                         for a, b, c in clip_ring(linked, start, boundary.points))
-    array = np.array(triangles, dtype=np.int64).reshape(-1, 3)
+    triangles = triangulate_loops(boundary.points, boundary.loops)
+    rep = np.asarray(boundary.representative, dtype=np.int64)
+    array = rep[triangles].reshape(-1, 3)
     return _result(polygon, array, boundary.new_points)
 
 

@@ -38,7 +38,7 @@ from fractions import Fraction
 import numpy as np
 from predicates import orient2d
 
-from ..errors import InvalidPolygonError
+from ..errors import InternalError, InvalidPolygonError
 from . import core
 from .fillrule import WindingOutOfRange, boundary_of_edges
 from .planar import Boundary
@@ -147,8 +147,10 @@ def boundary_after_failure(polygon, failure):
     for a crossing of three or more edges that keeps w in {0, 1}, return the boundary of the exact
     arrangement (the crossing point a new vertex)."""
     status, where, message = failure
-    if status == core.INTERNAL:
-        raise AssertionError(f"internal error in the compiled boundary pre-pass: {message} {where}")
+    if status in (core.INTERNAL, core.TOO_LARGE):
+        raise InternalError(message, stage="core", where=where,
+                            points=list(zip(polygon.xs, polygon.ys)),
+                            loops=[list(polygon.ring_range(r)) for r in range(polygon.ring_count)])
     rings = _Rings(polygon)
     points = rings.points
     xs, ys = polygon.xs, polygon.ys

@@ -8,13 +8,18 @@ orient2d and incircle exactly on point ids. The same C++ code runs on both.
 
 A work function of ``_core`` returns bytes (the result arrays) on success and a tuple
 ``(status, where, message)`` when the input is not well formed; this module turns those into the
-project's errors (the witness search runs here, in Python, only on rejection).
+project's errors (the witness search runs here, in Python, only on rejection). A failure of
+``triangulate_loops`` is an ``InternalError`` carrying the input, since the loops handed to the
+core are well formed by construction (the boundary pre-pass checked them).
 """
+import sys
 from fractions import Fraction
+from itertools import chain
 
 import numpy as np
 from predicates import incircle, orient2d, to_float
 
+from ..errors import InternalError
 from . import _core
 
 # Status codes of csrc/points.hpp.
@@ -22,7 +27,10 @@ OK, OVERLAP, CROSSING, ALTERNATION, BASE_WINDING, CALLBACK_ERROR, INTERNAL, TOO_
 
 SAFE_LO = 2.0 ** -200
 SAFE_HI = 2.0 ** 200
-_FLOAT_MAX = 1.7976931348623157e308
+_FLOAT_MAX = sys.float_info.max
+_INT_EXACT = 2 ** 53
+_STATUS = {1: "OVERLAP", 2: "CROSSING", 3: "ALTERNATION", 4: "BASE_WINDING", 5: "CALLBACK_ERROR",
+           6: "INTERNAL", 7: "TOO_LARGE"}
 
 
 def in_safe_domain(array):
@@ -42,35 +50,10 @@ def float_points(xs, ys):
     return xy if in_safe_domain(xy) else None
 
 
-def _approx(value):
-    """Finite float approximation of an exact number (monotone in the value)."""
-    try:
-        f = to_float(value)
-    except OverflowError:
-        f = _FLOAT_MAX if value > 0 else -_FLOAT_MAX
-    if f == float("inf"):
-        return _FLOAT_MAX
-    if f == float("-inf"):
-        return -_FLOAT_MAX
-    return f
-
-
-def _ranks(values):
-    """Exact rank of each value among the distinct values (Python compares int, float and
-    Fraction exactly)."""
-    order = {v: k for k, v in enumerate(sorted(set(values)))}
-    return [order[v] for v in values]
-
-
 def exact_arguments(points):
     """(approx, ranks, orient, incircle) for the exact path of the core over `points` (pairs of
     exact Python numbers)."""
-    xs = [p[0] for p in points]
-    ys = [p[1] for p in points]
-    approx = np.array([[_approx(x), _approx(y)] for x, y in points], dtype=np.float64).reshape(-1, 2)
-    ranks = np.column_stack([np.array(_ranks(xs), dtype=np.int64),
-                             np.array(_ranks(ys), dtype=np.int64)]).reshape(-1, 2)
-    ranks = np.ascontiguousarray(ranks)
+    approx, ranks = _approximations_and_ranks(points)
 
     def orient(a, b, c):
         return orient2d(points[a], points[b], points[c])
@@ -151,3 +134,92 @@ def triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads=1):
         np.ascontiguousarray(polygon_offsets, dtype=np.int64), int(threads))
     return (np.frombuffer(tri, dtype=np.int64).reshape(-1, 3), np.frombuffer(offsets, dtype=np.int64),
             np.frombuffer(status, dtype=np.int8))
+
+
+def triangulate_loops(points, loops):
+    """Triangles of the region bounded by loops of point ids, as an int64 (m, 3) array of ids.
+
+    Parameters
+    ----------
+    points : sequence of (x, y)
+        Distinct points with exact coordinates (Python floats, ints, Fractions or mpq).
+    loops : sequence of sequence of int
+        Closed loops of point ids with the region on their left, as the boundary pre-pass makes
+        them: counter-clockwise loops bound faces, clockwise ones are their holes; no point in
+        the open interior of an edge, no crossings.
+
+    Returns
+    -------
+    numpy.ndarray
+        int64, shape (m, 3): counter-clockwise triangles of point ids, faces in loop order.
+
+    Raises
+    ------
+    InternalError
+        When an invariant of the core fails (a bug), with the input to reproduce it.
+
+    Examples
+    --------
+    >>> triangulate_loops([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)], [[0, 1, 2, 3]]).tolist()
+    [[3, 0, 1], [3, 1, 2]]
+    """
+    loop_points = np.fromiter((p for loop in loops for p in loop), dtype=np.int64)
+    offsets = np.zeros(len(loops) + 1, dtype=np.int64)
+    np.cumsum([len(loop) for loop in loops], out=offsets[1:])
+    xy = _float_array(points)
+    if xy is not None:
+        result = _core.triangulate_loops_f64(xy, loop_points, offsets)
+    else:
+        result = _core.triangulate_loops_exact(*_exact_call(points, loop_points, offsets))
+    if isinstance(result, tuple):
+        status, where, message = result
+        raise InternalError(f"{_STATUS.get(status, status)}: {message}", stage="core", where=where,
+                            points=list(points), loops=[list(loop) for loop in loops])
+    return np.frombuffer(result, dtype=np.int64).reshape(-1, 3).copy()
+
+
+def _exact_call(points, loop_points, offsets):
+    approx, ranks, orient, circle = exact_arguments(points)
+    return approx, ranks, loop_points, offsets, orient, circle
+
+
+def _float_array(points):
+    """The points as an (n, 2) float64 array when every coordinate is a float in the safe domain
+    (or an int that a float holds exactly); None otherwise."""
+    flat = list(chain.from_iterable(points))
+    kinds = set(map(type, flat))
+    if not kinds <= {float, int}:
+        return None
+    if int in kinds and not all(_is_double(v) for v in flat):
+        return None
+    xy = np.array(flat, dtype=np.float64).reshape(-1, 2)
+    return xy if in_safe_domain(xy) else None
+
+
+def _is_double(value):
+    """True for a Python float, or an int that a float holds exactly (|v| <= 2^53)."""
+    return type(value) is float or (type(value) is int and -_INT_EXACT <= value <= _INT_EXACT)
+
+
+def _approximate(value):
+    """A finite float approximation of an exact number, monotone in it (clamped to the float range)."""
+    f = to_float(value)
+    if f == np.inf:
+        return _FLOAT_MAX
+    if f == -np.inf:
+        return -_FLOAT_MAX
+    return f
+
+
+def _approximations_and_ranks(points):
+    """Float approximations (n, 2) and exact ranks (n, 2): the position of each coordinate among
+    the sorted distinct values of its axis, the sort comparing the exact numbers."""
+    n = len(points)
+    approx = np.empty((n, 2), dtype=np.float64)
+    ranks = np.empty((n, 2), dtype=np.int64)
+    for axis in (0, 1):
+        values = [p[axis] for p in points]
+        rank_of = {v: k for k, v in enumerate(sorted(set(values)))}
+        ranks[:, axis] = [rank_of[v] for v in values]
+        approx[:, axis] = [_approximate(v) for v in values]
+    return approx, ranks
