@@ -136,7 +136,23 @@ def _ring_from_sequence(ring, where, dims):
     return xs, ys
 
 
-_PAIR_TYPES = (list, tuple)
+_PAIR_TYPES = {list, tuple}
+_PLAIN = {float, int}
+
+
+def _is_plain_float_ring(ring):
+    """True when every vertex is a list or tuple of two Python floats or ints that a float64 holds
+    exactly (|v| <= 2^53): then one numpy conversion reads the ring exactly. The type checks run
+    as C-level maps (set(map(type, ...))), not a Python loop per coordinate."""
+    if not set(map(type, ring)) <= _PAIR_TYPES or set(map(len, ring)) != {2}:
+        return False
+    flat = [v for p in ring for v in p]
+    kinds = set(map(type, flat))
+    if kinds == {float}:
+        return True
+    if not kinds <= _PLAIN:
+        return False
+    return all(-_FLOAT_INT <= v <= _FLOAT_INT for v in flat if type(v) is int)
 
 
 def _read_ring(ring, where, dims):
@@ -145,8 +161,7 @@ def _read_ring(ring, where, dims):
     if isinstance(ring, (str, bytes, dict, set, frozenset)) or not hasattr(ring, "__iter__"):
         raise InputError(f"a ring must be a sequence of (x, y) points, got {type(ring).__name__}", where)
     ring = list(ring)
-    if ring and all(type(p) in _PAIR_TYPES and len(p) == 2 and type(p[0]) is float
-                    and type(p[1]) is float for p in ring):
+    if ring and _is_plain_float_ring(ring):
         array = np.array(ring, dtype=np.float64)
         bad = ~np.isfinite(array).all(axis=1)
         if bad.any():

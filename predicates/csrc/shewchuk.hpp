@@ -223,6 +223,22 @@ inline int orient2d(double ax, double ay, double bx, double by, double cx, doubl
     }
     double errbound = ccwerrboundA * detsum;
     if (det >= errbound || -det >= errbound) return (det > 0.0) - (det < 0.0);
+    // Stage B of orient2dadapt when the differences are exact (their Two_Diff tails are zero,
+    // as for collinear points on a grid, where stage A can never decide a zero): the
+    // determinant is then acx * bcy - acy * bcx exactly, one Two_Two_Diff of two Two_Products.
+    double acx, acxtail, bcx, bcxtail, acy, acytail, bcy, bcytail;
+    Two_Diff(ax, cx, acx, acxtail);
+    Two_Diff(bx, cx, bcx, bcxtail);
+    Two_Diff(ay, cy, acy, acytail);
+    Two_Diff(by, cy, bcy, bcytail);
+    if (acxtail == 0.0 && acytail == 0.0 && bcxtail == 0.0 && bcytail == 0.0) {
+        double l1, l0, r1, r0;
+        Two_Product(acx, bcy, l1, l0);
+        Two_Product(acy, bcx, r1, r0);
+        double e[2] = {l0, l1}, f[2] = {-r0, -r1}, h[4];
+        int hlen = Fast_Expansion_Sum_Zeroelim(2, e, 2, f, h);
+        return sign_of(hlen, h);
+    }
     return orient2d_exact(ax, ay, bx, by, cx, cy);
 }
 

@@ -276,18 +276,20 @@ Around sort_around(const P& pts, const Net& net) {
         ar.nbr[i] = b, ar.out[i] = 1, ar.edge[i] = static_cast<Index>(e);
         ar.nbr[j] = a, ar.out[j] = 0, ar.edge[j] = static_cast<Index>(e);
     }
-    std::vector<Index> slot;
+    // Two edges need no sorting: each is the other's neighbour both ways round, which is all
+    // that the alternation check and the tracing look at. Buffers are reused across vertices.
+    std::vector<Index> slot, nb, ed;
+    std::vector<std::uint8_t> ou;
     for (size_t v = 0; v < n; ++v) {
         Index s = ar.start[v], t = ar.start[v + 1];
-        if (t - s < 2) continue;
+        if (t - s <= 2) continue;
         slot.resize(static_cast<size_t>(t - s));
         std::iota(slot.begin(), slot.end(), s);
         Index center = static_cast<Index>(v);
         std::sort(slot.begin(), slot.end(), [&](Index i, Index j) {
             return compare_around(pts, center, ar.nbr[i], ar.nbr[j]) < 0;
         });
-        std::vector<Index> nb(slot.size()), ed(slot.size());
-        std::vector<std::uint8_t> ou(slot.size());
+        nb.resize(slot.size()), ed.resize(slot.size()), ou.resize(slot.size());
         for (size_t k = 0; k < slot.size(); ++k) {
             nb[k] = ar.nbr[slot[k]], ou[k] = ar.out[slot[k]], ed[k] = ar.edge[slot[k]];
         }
@@ -339,12 +341,18 @@ inline std::vector<Index> components(const Net& net, Index n) {
 // The w that the edges around a component's lowest vertex p require just left of p.
 template <class P>
 int required_left_winding(const P& pts, const Around& ar, Index p) {
+    // The first edge counter-clockwise from the -x direction: the first one in the lower
+    // half-plane, or the first one of all when none lies there (lists of two are not sorted,
+    // so take the minimum rather than the first entry).
     Index s = ar.start[p], t = ar.start[p + 1];
-    Index first = s;  // the first edge in the lower half-plane, or the first one
+    Index first = -1;
+    bool lower = false;
     for (Index i = s; i < t; ++i) {
-        if (half_towards(pts, p, ar.nbr[i])) {
+        bool in_lower = half_towards(pts, p, ar.nbr[i]) != 0;
+        if (first < 0 || (in_lower && !lower) ||
+            (in_lower == lower && compare_around(pts, p, ar.nbr[i], ar.nbr[first]) < 0)) {
             first = i;
-            break;
+            lower = lower || in_lower;
         }
     }
     return ar.out[first] ? 0 : 1;
