@@ -52,11 +52,16 @@ def test_odd_coordinate_count_raises():
 
 
 @pytest.mark.parametrize("value", [np.nan, np.inf, -np.inf, 1e300, 1e-300, 5e-324])
-def test_values_outside_the_safe_domain_raise(value):
+def test_values_outside_the_safe_domain_are_refused(value):
     xy = SQUARE.copy()
     xy[2, 1] = value
     with pytest.raises(ValueError):
-        _core.triangulate_f64(xy, np.array([0, 4]), np.array([1], dtype=np.uint8))
+        _core.triangulate_loops_f64(xy, np.array([0, 1, 2, 3]), np.array([0, 4]))
+    with pytest.raises(ValueError):
+        _core.boundary_f64(xy, np.array([0, 4]), np.array([1], dtype=np.uint8))
+    # the one-call pipeline answers OUT_OF_DOMAIN (status 8) naming the vertex: the glue goes exact
+    status, where, _ = _core.triangulate_f64(xy, np.array([0, 4]), np.array([1], dtype=np.uint8))
+    assert (status, where) == (8, (2,))
 
 
 def test_triangle_ids_out_of_range_raise():

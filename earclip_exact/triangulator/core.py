@@ -23,7 +23,8 @@ from ..errors import InternalError
 from . import _core
 
 # Status codes of csrc/points.hpp.
-OK, OVERLAP, CROSSING, ALTERNATION, BASE_WINDING, CALLBACK_ERROR, INTERNAL, TOO_LARGE = range(8)
+(OK, OVERLAP, CROSSING, ALTERNATION, BASE_WINDING, CALLBACK_ERROR, INTERNAL, TOO_LARGE,
+ OUT_OF_DOMAIN) = range(9)
 
 SAFE_LO = 2.0 ** -200
 SAFE_HI = 2.0 ** 200
@@ -81,9 +82,11 @@ def triangulate_strict(polygon, area_sign):
     """
     starts = np.array(polygon.ring_starts, dtype=np.int64)
     outer = np.array(polygon.is_outer, dtype=np.uint8)
-    xy = polygon.float_xy()
+    xy = polygon.exact_float_xy()
     if xy is not None:
-        return _core.triangulate_f64(xy, starts, outer)
+        result = _core.triangulate_f64(xy, starts, outer)  # checks the safe domain itself
+        if not (type(result) is tuple and result[0] == OUT_OF_DOMAIN):
+            return result
     points = list(zip(polygon.xs, polygon.ys))
     approx, ranks, orient, circle = exact_arguments(points)
     signs = np.array([area_sign(polygon.xs[a:b], polygon.ys[a:b])

@@ -59,7 +59,7 @@ class PolygonInput:
         if self._xy is not None:
             return self._xy
         if all(type(v) is float for v in self.xs) and all(type(v) is float for v in self.ys):
-            return np.array([self.xs, self.ys], dtype=np.float64).T.reshape(-1, 2)
+            return np.ascontiguousarray(np.array([self.xs, self.ys], dtype=np.float64).T.reshape(-1, 2))
         return None
 
     @property

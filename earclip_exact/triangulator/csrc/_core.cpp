@@ -416,9 +416,12 @@ PyObject* triangulate_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
     Buffer xy;
     Index n;
     Rings rings;
-    if (!xy.read(args[0], 'd', "xy") || !check_points(xy, n) || !check_safe_domain(xy) ||
+    if (!xy.read(args[0], 'd', "xy") || !check_points(xy, n) ||
         !rings.read(args[1], args[2], nullptr, n))
         return nullptr;
+    for (Py_ssize_t k = 0; k < xy.count(); ++k)  // outside the safe domain: the caller goes exact
+        if (!shewchuk::in_safe_domain(xy.doubles()[k]))
+            return failure_tuple(eec::CoreFailure{eec::OUT_OF_DOMAIN, {k / 2}, "outside the safe domain"});
     eec::FloatPoints pts(xy.doubles(), n);
     return run_triangles(true, [&](std::vector<eec::Triangle>& out) {
         eec::BoundaryLoops loops = eec::build_boundary(pts, rings.input);

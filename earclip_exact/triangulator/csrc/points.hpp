@@ -42,6 +42,7 @@ enum Status : int {
     CALLBACK_ERROR = 5,   // the Oracle's Python callback raised; the exception is set
     INTERNAL = 6,         // an invariant failed (a bug): where = whatever helps reproduce it
     TOO_LARGE = 7,        // more than the index type can hold
+    OUT_OF_DOMAIN = 8,    // a float coordinate outside the safe domain: use the exact path
 };
 
 struct CoreFailure {
