@@ -17,20 +17,21 @@ from fractions import Fraction
 from itertools import chain
 
 import numpy as np
-from predicates import incircle, orient2d, to_float
+from predicates import incircle, orient2d, to_exact, to_float
 
-from ..errors import InternalError
+from ..errors import InputError, InternalError
 from . import _core
 
 # Status codes of csrc/points.hpp.
-OK, OVERLAP, CROSSING, ALTERNATION, BASE_WINDING, CALLBACK_ERROR, INTERNAL, TOO_LARGE = range(8)
+(OK, OVERLAP, CROSSING, ALTERNATION, BASE_WINDING, CALLBACK_ERROR, INTERNAL, TOO_LARGE,
+ NOT_A_TRIANGULATION) = range(9)
 
 SAFE_LO = 2.0 ** -200
 SAFE_HI = 2.0 ** 200
 _FLOAT_MAX = sys.float_info.max
 _INT_EXACT = 2 ** 53
 _STATUS = {1: "OVERLAP", 2: "CROSSING", 3: "ALTERNATION", 4: "BASE_WINDING", 5: "CALLBACK_ERROR",
-           6: "INTERNAL", 7: "TOO_LARGE"}
+           6: "INTERNAL", 7: "TOO_LARGE", 8: "NOT_A_TRIANGULATION"}
 
 
 def in_safe_domain(array):
@@ -185,15 +186,14 @@ def _exact_call(points, loop_points, offsets):
 
 def _float_array(points):
     """The points as an (n, 2) float64 array when every coordinate is a float in the safe domain
-    (or an int that a float holds exactly); None otherwise."""
-    flat = list(chain.from_iterable(points))
-    kinds = set(map(type, flat))
+    (or an int that a float holds exactly); None otherwise (NaN and infinity included)."""
+    kinds = set(map(type, chain.from_iterable(points)))
     if not kinds <= {float, int}:
         return None
-    if int in kinds and not all(_is_double(v) for v in flat):
+    if int in kinds and not all(map(_is_double, chain.from_iterable(points))):
         return None
-    xy = np.array(flat, dtype=np.float64).reshape(-1, 2)
-    return xy if in_safe_domain(xy) else None
+    xy = np.fromiter(chain.from_iterable(points), dtype=np.float64, count=2 * len(points))
+    return xy.reshape(-1, 2) if in_safe_domain(xy) else None
 
 
 def _is_double(value):
@@ -212,14 +212,64 @@ def _approximate(value):
 
 
 def _approximations_and_ranks(points):
-    """Float approximations (n, 2) and exact ranks (n, 2): the position of each coordinate among
-    the sorted distinct values of its axis, the sort comparing the exact numbers."""
-    n = len(points)
-    approx = np.empty((n, 2), dtype=np.float64)
-    ranks = np.empty((n, 2), dtype=np.int64)
-    for axis in (0, 1):
-        values = [p[axis] for p in points]
-        rank_of = {v: k for k, v in enumerate(sorted(set(values)))}
-        ranks[:, axis] = [rank_of[v] for v in values]
-        approx[:, axis] = [_approximate(v) for v in values]
+    """Float approximations (n, 2) and exact ranks (n, 2) of the coordinates, the ranks on one
+    signed scale (``signed_ranks``), as ``ExactPoints`` requires."""
+    flat = list(chain.from_iterable(points))
+    approx = np.array([_approximate(v) for v in flat], dtype=np.float64).reshape(-1, 2)
+    ranks = np.array(signed_ranks(flat), dtype=np.int64).reshape(-1, 2)
     return approx, ranks
+
+
+def signed_ranks(values):
+    """Ranks of exact numbers on one signed scale: sign(v) * (1 + position of |v| among the
+    distinct nonzero magnitudes). Order-preserving across all the values, whatever axis they
+    come from, and odd (rank(-v) = -rank(v)): refine's canonical frames compare x with y and
+    negate. Non-finite or non-real values raise ``predicates.PredicateInputError``."""
+    exact = [to_exact(v) for v in values]
+    position = {m: k + 1 for k, m in enumerate(sorted({abs(v) for v in exact if v}))}
+    return [position[v] if v > 0 else -position[-v] if v else 0 for v in exact]
+
+
+def refine_triangles(points, triangles):
+    """Lawson flips to the canonical constrained Delaunay triangulation, in the compiled core.
+
+    Parameters
+    ----------
+    points : sequence of (x, y)
+        Every vertex as exact Python numbers (float, int, Fraction, ...).
+    triangles : array_like, shape (m, 3)
+        Counter-clockwise triangles with positive area, no directed edge used twice.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m, 3), int64
+        The flipped triangles, each starting at its smallest index, rows sorted.
+
+    Raises
+    ------
+    InputError
+        A triangle index out of range, a triangle that is not counter-clockwise, or two
+        triangles sharing a directed edge; the message names it.
+
+    Examples
+    --------
+    >>> refine_triangles([(0, 0), (4, 0), (3, 1), (0, 1)], [[0, 1, 3], [1, 2, 3]]).tolist()
+    [[0, 1, 2], [0, 2, 3]]
+    """
+    tris = np.ascontiguousarray(np.asarray(triangles, dtype=np.int64).reshape(-1, 3))
+    xy = _float_array(points)
+    try:
+        if xy is not None:
+            result = _core.refine_f64(xy, tris)
+        else:
+            approx, ranks, orient, circle = exact_arguments(points)
+            result = _core.refine_exact(approx, ranks, tris, orient, circle)
+    except IndexError as e:
+        raise InputError(str(e), where="triangles") from None
+    if is_failure(result):
+        status, where, message = result
+        if status == NOT_A_TRIANGULATION:
+            raise InputError(message, where=f"triangle {where[0]}")
+        raise InternalError(f"{_STATUS.get(status, status)}: {message}", stage="refine", where=where,
+                            points=list(points))
+    return triangles_of(result).copy()

@@ -14,7 +14,10 @@
 //   size(); orient(a, b, c) and incircle(a, b, c, d) in {-1, 0, 1} (orient > 0: a, b, c turn
 //   counter-clockwise; incircle > 0: d strictly inside the circle through counter-clockwise
 //   a, b, c); compare_x, compare_y, compare_xy (lexicographic: x, then y) in {-1, 0, 1};
-//   same(a, b); approx_x(a), approx_y(a) (finite doubles, monotone in the exact coordinate).
+//   same(a, b); approx_x(a), approx_y(a) (finite doubles, monotone in the exact coordinate);
+//   compare_coords(a, axis_a, sign_a, b, axis_b, sign_b) in {-1, 0, 1}: sign_a * coord_a vs
+//   sign_b * coord_b, any axes (0 = x, 1 = y), signs +-1 (the eight exact maps of refine's
+//   canonical frame compare coordinates across axes and under negation).
 #ifndef EARCLIP_POINTS_HPP
 #define EARCLIP_POINTS_HPP
 
@@ -42,6 +45,8 @@ enum Status : int {
     CALLBACK_ERROR = 5,   // the Oracle's Python callback raised; the exception is set
     INTERNAL = 6,         // an invariant failed (a bug): where = whatever helps reproduce it
     TOO_LARGE = 7,        // more than the index type can hold
+    NOT_A_TRIANGULATION = 8,  // refine's input: a triangle not counter-clockwise, or two
+                              // sharing a directed edge: where = {triangle}
 };
 
 struct CoreFailure {
@@ -75,10 +80,14 @@ class FloatPoints {
         return c ? c : compare_y(a, b);
     }
     bool same(Index a, Index b) const { return x(a) == x(b) && y(a) == y(b); }
+    int compare_coords(Index a, int axis_a, int sign_a, Index b, int axis_b, int sign_b) const {
+        return cmp(sign_a * coord(a, axis_a), sign_b * coord(b, axis_b));  // negation is exact
+    }
     double approx_x(Index i) const { return x(i); }
     double approx_y(Index i) const { return y(i); }
 
    private:
+    double coord(Index i, int axis) const { return xy_[2 * static_cast<std::int64_t>(i) + axis]; }
     static int cmp(double u, double v) { return (u > v) - (u < v); }
     const double* xy_;
     Index n_;
@@ -97,7 +106,10 @@ class ExactPoints {
     static constexpr bool exact_callbacks = true;
 
     // approx_xy: n rows of finite float approximations; rank_xy: n rows of exact ranks (x rank,
-    // y rank), equal ranks exactly for equal coordinates.
+    // y rank) of all 2n coordinates on one signed scale: rank(u) < rank(v) exactly when u < v,
+    // whichever axes u and v come from, and rank(-v) = -rank(v) (so rank(0) = 0). For instance
+    // sign(v) * (1 + the position of |v| among the distinct nonzero magnitudes); the glue's
+    // exact_ranks (triangulator/core.py) computes that.
     ExactPoints(const double* approx_xy, const std::int64_t* rank_xy, Index n, Oracle* oracle)
         : approx_(approx_xy), rank_(rank_xy), n_(n), oracle_(oracle) {}
     Index size() const { return n_; }
@@ -113,6 +125,9 @@ class ExactPoints {
     }
     bool same(Index a, Index b) const {
         return rank(a, 0) == rank(b, 0) && rank(a, 1) == rank(b, 1);
+    }
+    int compare_coords(Index a, int axis_a, int sign_a, Index b, int axis_b, int sign_b) const {
+        return cmp(sign_a * rank(a, axis_a), sign_b * rank(b, axis_b));  // the scale is symmetric
     }
     double approx_x(Index i) const { return approx_[2 * static_cast<std::int64_t>(i)]; }
     double approx_y(Index i) const { return approx_[2 * static_cast<std::int64_t>(i) + 1]; }
