@@ -322,18 +322,42 @@ def perturbed_incircle(quad, frame):
     return (det > 0) - (det < 0)
 
 
+# refine's frames (swap, sx, sy), (x, y) -> (sx * x, sy * y) then swapped, in the order that
+# decides between frames that tie; named by the transforms of oracle.py
+FRAME_ORDER = ["identity", "mirror_rot180", "mirror", "rot180",
+               "mirror_rot270", "rot90", "rot270", "mirror_rot90"]
+
+
+def canonical_frame(points, edges):
+    """The rule of refine's docstring: the frame making the sorted mapped points (then the sorted
+    boundary edges) smallest, the first in FRAME_ORDER among equals."""
+    def key(name):
+        f = TRANSFORMS[name]
+        return (sorted(f(*p) for p in points), sorted(sorted((f(*u), f(*v))) for u, v in edges))
+    return min(FRAME_ORDER, key=key)
+
+
 def test_tie_rule_matches_explicit_perturbation():
-    from earclip_exact.mesh.refinement import FRAMES, TieBreaker
-    # refine's frame (swap, sx, sy) is (x, y) -> (sx * x, sy * y), then swapped
-    names = {(False, 1, 1): "identity", (False, 1, -1): "mirror_rot180", (False, -1, 1): "mirror",
-             (False, -1, -1): "rot180", (True, 1, 1): "mirror_rot270", (True, 1, -1): "rot90",
-             (True, -1, 1): "rot270", (True, -1, -1): "mirror_rot90"}
-    assert sorted(names) == sorted(FRAMES)
-    circle = circle_lattice_ring(5, (1, 2))
-    for frame, name in names.items():
-        ties = TieBreaker(circle, {}, len(circle), frame)
-        for quad in itertools.permutations(circle[:3] + circle[7:9], 4):
-            if orient_exact(*quad[:3]) == 0:
-                continue
-            assert incircle_exact(*quad) == 0
-            assert int(ties.break_tie(*quad)) == perturbed_incircle(quad, name), (quad, frame)
+    # every convex quadrilateral of cocircular lattice points, under every exact transform, both
+    # diagonals as input: the core keeps or flips the diagonal exactly as the explicit
+    # perturbation in the canonical frame says, and both inputs give the same diagonal
+    from earclip_exact.triangulator.core import refine_triangles
+    circle = circle_lattice_ring(5, (1, 2))  # counter-clockwise, 12 points
+    frames_seen = set()
+    for transform in TRANSFORMS:
+        f = TRANSFORMS[transform]
+        for quad in itertools.combinations(circle, 4):
+            p = [f(*q) for q in quad]
+            if orient_exact(p[0], p[1], p[2]) < 0:
+                p = p[::-1]  # a mirror reverses the turn
+            edges = list(zip(p, p[1:] + p[:1]))
+            frame = canonical_frame(p, edges)
+            frames_seen.add(frame)
+            # diagonal p0 p2: a = p0, b = p2, c = apex(a -> b) = p3, d = apex(b -> a) = p1
+            flip = perturbed_incircle((p[0], p[2], p[3], p[1]), frame) > 0
+            expected = {frozenset((p[1], p[2], p[3])), frozenset((p[1], p[3], p[0]))} if flip \
+                else {frozenset((p[0], p[1], p[2])), frozenset((p[0], p[2], p[3]))}
+            for triangles in ([[0, 1, 2], [0, 2, 3]], [[1, 2, 3], [1, 3, 0]]):
+                out = refine_triangles(p, triangles).tolist()
+                assert {frozenset(p[i] for i in row) for row in out} == expected, (p, frame)
+    assert len(frames_seen) >= 4  # the canonical frame itself is exercised, not one frame only

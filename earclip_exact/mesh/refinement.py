@@ -50,27 +50,26 @@ Interior points
 triangles on its edge in four), then runs the same flips over every interior edge, with the
 frame chosen over all vertices: the result is the canonical CDT of the region and the points.
 
-Data layout
+Where it runs
 ------------
-One dict ``apex`` maps a directed edge, as the integer key ``u * n + v``, to the third corner w
-of the counter-clockwise triangle (u, v, w). The twin key ``v * n + u`` gives the triangle on the
-other side; a flip rewrites six entries and deletes two. A stack of undirected edges holds the
-edges to check.
+The flips run in the compiled core (``triangulator/csrc/refine.hpp``, through
+``triangulator.core.refine_triangles``): float64 coordinates in the predicates' safe domain take
+the GIL-free float path, anything else (big integers, Fractions, crossing points) the exact path
+with callbacks to ``predicates``. Both are one implementation, so their results are identical.
 """
 from fractions import Fraction
 import numbers
 
 import numpy as np
 
-from predicates import Sign, incircle, orient2d
+from predicates import Sign, orient2d
 
 from ..errors import InputError
 from ..result import Triangulation
+from ..triangulator.core import refine_triangles
 
-POSITIVE = Sign.POSITIVE
 ZERO = Sign.ZERO
 NEGATIVE = Sign.NEGATIVE
-FRAMES = tuple((swap, sx, sy) for swap in (False, True) for sx in (1, -1) for sy in (1, -1))
 
 
 def refine(triangulation):
@@ -90,6 +89,12 @@ def refine(triangulation):
         by the rule in the module docstring. Each triangle starts at its smallest vertex index and
         the rows are sorted.
 
+    Raises
+    ------
+    InputError
+        A triangle that is not counter-clockwise with positive area, two triangles sharing a
+        directed edge, or an index out of range: not a triangulation.
+
     Examples
     --------
     >>> from earclip_exact.result import Triangulation
@@ -99,11 +104,7 @@ def refine(triangulation):
     [[0, 1, 2], [0, 2, 3]]
     """
     points = triangulation.points
-    n = len(points)
-    apex = build_apex_map(triangulation.triangles, n)
-    ties = TieBreaker(points, apex, n)
-    flip_to_delaunay(apex, list_interior_edges(apex, n), points, n, ties)
-    return Triangulation(triangulation.vertices.copy(), triangles_from_apex(apex, n),
+    return Triangulation(triangulation.vertices.copy(), refine_triangles(points, triangulation.triangles),
                          list(points), triangulation.n_input)
 
 
@@ -148,15 +149,13 @@ def insert_points(triangulation, points):
     """
     new = [read_point(p, k) for k, p in enumerate(points)]
     exact_points = list(triangulation.points) + new
-    n = len(exact_points)
     mesh = SplitMesh(triangulation.triangles, triangulation.vertices, exact_points,
                      capacity=len(triangulation.triangles) + 2 * len(new))
     for k in range(len(new)):
         mesh.insert(len(triangulation.points) + k, k)
-    apex = build_apex_map(mesh.triangles(), n)
-    flip_to_delaunay(apex, list_interior_edges(apex, n), exact_points, n, TieBreaker(exact_points, apex, n))
+    triangles = refine_triangles(exact_points, mesh.triangles())
     rows = np.array([(float(x), float(y)) for x, y in new], dtype=np.float64).reshape(-1, 2)
-    return Triangulation(np.vstack([triangulation.vertices, rows]), triangles_from_apex(apex, n),
+    return Triangulation(np.vstack([triangulation.vertices, rows]), triangles,
                          exact_points, triangulation.n_input)
 
 
@@ -264,128 +263,3 @@ class SplitMesh:
     def _set_box(self, t, row):
         corners = self._xy[list(row)]
         self._box[t] = (corners[:, 0].min(), corners[:, 0].max(), corners[:, 1].min(), corners[:, 1].max())
-
-
-def build_apex_map(triangles, n):
-    """The dict {u * n + v: w} over the directed edges of the counter-clockwise triangles (u, v, w)."""
-    apex = {}
-    for u, v, w in np.asarray(triangles, dtype=np.int64).reshape(-1, 3).tolist():
-        apex[u * n + v] = w
-        apex[v * n + w] = u
-        apex[w * n + u] = v
-    return apex
-
-
-def list_interior_edges(apex, n):
-    """A flat stack [u0, v0, u1, v1, ...] of the edges with a triangle on both sides, each once."""
-    stack = []
-    for key in apex:
-        u, v = divmod(key, n)
-        if u < v and v * n + u in apex:
-            stack.append(u)
-            stack.append(v)
-    return stack
-
-
-def flip_to_delaunay(apex, stack, points, n, ties):
-    """Pop edges and flip every one that is not locally Delaunay, pushing the four edges around it."""
-    while stack:
-        b = stack.pop()
-        a = stack.pop()
-        c = apex.get(a * n + b)
-        d = apex.get(b * n + a)
-        if c is None or d is None:
-            continue  # a boundary edge, or an edge flipped away since it was pushed
-        if not is_flippable(points[a], points[b], points[c], points[d], ties):
-            continue
-        del apex[a * n + b]
-        del apex[b * n + a]
-        apex[a * n + d] = c
-        apex[d * n + c] = a
-        apex[c * n + a] = d
-        apex[d * n + b] = c
-        apex[b * n + c] = d
-        apex[c * n + d] = b
-        stack.extend((a, d, d, b, b, c, c, a))
-
-
-def is_flippable(pa, pb, pc, pd, ties):
-    """True when edge ab of triangles abc and bad should become cd: d in circle abc, quad convex."""
-    sign = incircle(pa, pb, pc, pd)
-    if sign is ZERO:
-        sign = ties.break_tie(pa, pb, pc, pd)
-    return (sign is POSITIVE and orient2d(pa, pd, pc) is POSITIVE
-            and orient2d(pd, pb, pc) is POSITIVE)
-
-
-def triangles_from_apex(apex, n):
-    """The triangles of the apex map, each from its smallest index, rows sorted (an int64 array)."""
-    rows = []
-    for key, w in apex.items():
-        u, v = divmod(key, n)
-        if u < v and u < w:
-            rows.append((u, v, w))
-    rows.sort()
-    return np.array(rows, dtype=np.int64).reshape(-1, 3)
-
-
-class TieBreaker:
-    """The symbolic-perturbation sign of a zero ``incircle``; finds the canonical frame on first use.
-
-    One is made per call of ``refine``, so no state outlives the call.
-    """
-
-    def __init__(self, points, apex, n, frame=None):
-        self._points = points
-        self._apex = apex
-        self._n = n
-        self._frame = frame  # one of FRAMES; None: find_canonical_frame on the first tie
-
-    def break_tie(self, pa, pb, pc, pd):
-        """Sign of incircle(a, b, c, d) with every lift raised by eps**rank; the input sign was zero.
-
-        ``incircle`` is alternating in its four arguments and raising the lift of its last argument
-        by a positive amount makes it NEGATIVE when a, b, c are counter-clockwise; so with the
-        i-th point dominant the sign is that of an ``orient2d`` of the other three, in the order
-        that brings point i last. A repeated point (an orient2d of zero) is left as a tie.
-        """
-        if self._frame is None:
-            self._frame = find_canonical_frame(self._points, self._apex, self._n)
-        swap, sx, sy = self._frame
-        keys = [frame_key(p, swap, sx, sy) for p in (pa, pb, pc, pd)]
-        first = keys.index(min(keys))
-        if first == 3:
-            return Sign(-orient2d(pa, pb, pc))
-        if first == 0:
-            return orient2d(pd, pb, pc)
-        if first == 1:
-            return orient2d(pa, pd, pc)
-        return orient2d(pa, pb, pd)
-
-
-def frame_key(p, swap, sx, sy):
-    """The point p in a frame: (x, y) -> (sx * x, sy * y), then swapped; exact for every number type."""
-    x, y = p
-    x, y = sx * x, sy * y
-    return (y, x) if swap else (x, y)
-
-
-def find_canonical_frame(points, apex, n):
-    """The frame among the eight making the sorted used vertices, then sorted boundary edges, smallest.
-
-    Ties between frames (a symmetric region) go to the first in ``FRAMES``.
-    """
-    used = sorted({key // n for key in apex})
-    best = None
-    for frame in FRAMES:
-        key = sorted(frame_key(points[i], *frame) for i in used)
-        if best is None or key < best[0]:
-            best = (key, [frame])
-        elif key == best[0]:
-            best[1].append(frame)
-    frames = best[1]
-    if len(frames) == 1:
-        return frames[0]
-    edges = [divmod(key, n) for key in apex if (key % n) * n + key // n not in apex]
-    return min(frames, key=lambda f: sorted(sorted((frame_key(points[u], *f), frame_key(points[v], *f)))
-                                             for u, v in edges))
