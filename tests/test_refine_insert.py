@@ -150,3 +150,33 @@ def test_random_lattice_points_in_an_l_shape(points, rnd):
         assert len(out["vertices"]) == n_points
         theirs = {frozenset(exact(p) for p in out["vertices"][row]) for row in out["triangles"].tolist()}
         assert triangle_set(after) <= theirs
+
+
+def test_a_point_in_every_triangle_of_a_fixture_with_holes():
+    # many candidates per grid cell, long slivers in the big-box list, holes around
+    rings = json.loads((DATA / "water3b.json").read_text())
+    base = triangulate(rings)
+    corners = base.vertices[base.triangles]
+    points = sorted({tuple(map(float, c)) for c in corners.mean(axis=1)})
+    inside = []
+    for p in points:  # a rounded centroid of a sliver may leave its triangle: keep those inside
+        try:
+            insert_points(base, [p])
+            inside.append(p)
+        except InputError:
+            pass
+    assert len(inside) > len(points) // 2
+    insert_checked(rings, inside)
+
+
+def test_integer_coordinates_far_beyond_the_float_safe_domain():
+    big = 3 ** 620  # about 2^982: exact integers, the exact path of the core
+    rings = [[(0, 0), (4 * big, 0), (4 * big, 4 * big), (0, 4 * big)]]
+    points = [(big, 2 * big), (3 * big, Fraction(5, 2) * big)]
+    after = insert_points(triangulate(rings), points)
+    assert after.points[-2:] == points
+    # the float vertices are rounded here: the validator gets the exact points
+    assert validate(rings, after.triangles, after.points).valid
+    assert all(incircle_exact(*quad) <= 0 for quad in interior_quads(after))
+    with pytest.raises(InputError, match="outside"):
+        insert_points(triangulate(rings), [(5 * big, big)])

@@ -46,8 +46,9 @@ that could let two flips undo each other.
 
 Interior points
 ---------------
-``insert_points`` locates each point exactly, splits its triangle in three (or the two
-triangles on its edge in four), then runs the same flips over every interior edge, with the
+``insert_points`` locates each point exactly (a uniform grid of float boxes picks the candidate
+triangles, exact ``orient2d`` decides), splits its triangle in three (or the two triangles on its
+edge in four), then runs the same flips over every interior edge, with the
 frame chosen over all vertices: the result is the canonical CDT of the region and the points.
 
 Where it runs
@@ -59,10 +60,11 @@ with callbacks to ``predicates``. Both are one implementation, so their results 
 """
 from fractions import Fraction
 import numbers
+import sys
 
 import numpy as np
 
-from predicates import Sign, orient2d
+from predicates import Sign, orient2d, to_float
 
 from ..errors import InputError
 from ..result import Triangulation
@@ -154,7 +156,7 @@ def insert_points(triangulation, points):
     for k in range(len(new)):
         mesh.insert(len(triangulation.points) + k, k)
     triangles = refine_triangles(exact_points, mesh.triangles())
-    rows = np.array([(float(x), float(y)) for x, y in new], dtype=np.float64).reshape(-1, 2)
+    rows = np.array([(to_float(x), to_float(y)) for x, y in new], dtype=np.float64).reshape(-1, 2)
     return Triangulation(np.vstack([triangulation.vertices, rows]), triangles,
                          exact_points, triangulation.n_input)
 
@@ -183,12 +185,17 @@ def read_coordinate(v, p, k):
 
 
 class SplitMesh:
-    """Triangles under insertion: flat triangle rows, directed edge -> triangle, float boxes.
+    """Triangles under insertion: flat triangle rows, directed edge -> triangle, a grid of float boxes.
 
-    The boxes of the float64 corners only pick candidates: rounding to nearest is monotone, so a
-    point inside an exact triangle has its rounded coordinates inside the rounded box. Every
-    decision is an exact ``orient2d``.
+    The grid only picks candidates; every decision is an exact ``orient2d``. Why it misses
+    nothing: rounding to nearest is monotone, so a point inside an exact triangle has its rounded
+    coordinates inside the box of the rounded corners, and ``cell`` (monotone in each coordinate)
+    puts it in a cell that the box covers. A triangle keeps its cells when it is split, since its
+    pieces lie inside its box. A box covering more than ``BIG_BOX`` cells (the long slivers of
+    ear clipping) goes to a list that every point checks instead.
     """
+
+    BIG_BOX = 64
 
     def __init__(self, triangles, vertices, points, capacity):
         self._rows = [tuple(row) for row in np.asarray(triangles, dtype=np.int64).tolist()]
@@ -196,12 +203,14 @@ class SplitMesh:
         self._owner = {}
         for t, row in enumerate(self._rows):
             self._own(t, row)
-        self._xy = np.vstack([np.asarray(vertices, dtype=np.float64).reshape(-1, 2),
-                              np.array([(float(x), float(y)) for x, y in points[len(vertices):]],
-                                       dtype=np.float64).reshape(-1, 2)])
-        self._box = np.empty((max(capacity, 1), 4), dtype=np.float64)
-        for t, row in enumerate(self._rows):
-            self._set_box(t, row)
+        self._xy = np.asarray(vertices, dtype=np.float64).reshape(-1, 2).tolist() \
+            + [(finite_float(x), finite_float(y)) for x, y in points[len(vertices):]]
+        self._boxes = [self._box_of(row) for row in self._rows]
+        self._grid = Grid(self._xy, max(capacity, 1))
+        self._cells = {}
+        self._big = []
+        for t, box in enumerate(self._boxes):
+            self._register(t, box)
 
     def triangles(self):
         return self._rows
@@ -209,7 +218,7 @@ class SplitMesh:
     def insert(self, i, k):
         """Split the triangle(s) that vertex i (the k-th new point) lies in; InputError if it can't."""
         p = self._points[i]
-        t, edge = self.locate(p, k)
+        t, edge = self.locate(p, self._xy[i], k)
         if edge is None:
             u, v, w = self._rows[t]
             self._replace(t, [(u, v, i), (v, w, i), (w, u, i)])
@@ -222,12 +231,13 @@ class SplitMesh:
         self._replace(t, [(u, i, w), (i, v, w)])
         self._replace(s, [(v, i, z), (i, u, z)])
 
-    def locate(self, p, k):
+    def locate(self, p, approx, k):
         """(triangle, None) when p is strictly inside it, (triangle, (u, v, w)) when on its edge uv."""
-        x, y = float(p[0]), float(p[1])
-        box = self._box[:len(self._rows)]
-        hits = np.flatnonzero((box[:, 0] <= x) & (x <= box[:, 1]) & (box[:, 2] <= y) & (y <= box[:, 3]))
-        for t in hits.tolist():
+        x, y = approx
+        for t in self._cells.get(self._grid.cell(x, y), []) + self._big:
+            x0, x1, y0, y1 = self._boxes[t]
+            if not (x0 <= x <= x1 and y0 <= y <= y1):
+                continue
             u, v, w = self._rows[t]
             signs = [orient2d(self._points[a], self._points[b], p) for a, b in ((u, v), (v, w), (w, u))]
             if NEGATIVE in signs:
@@ -242,17 +252,18 @@ class SplitMesh:
         raise InputError(f"{p!r} lies outside the region", where=f"point {k}")
 
     def _replace(self, t, rows):
-        """Put the first row in slot t and append the others, keeping the edge map and boxes."""
+        """Put the first row in slot t and append the others, keeping the edge map, boxes and grid."""
         for a, b in zip(self._rows[t], self._rows[t][1:] + self._rows[t][:1]):
             del self._owner[(a, b)]
-        slots = [t] + list(range(len(self._rows), len(self._rows) + len(rows) - 1))
-        for slot, row in zip(slots, rows):
-            if slot == len(self._rows):
-                self._rows.append(row)
-            else:
-                self._rows[slot] = row
+        self._rows[t] = rows[0]
+        self._boxes[t] = self._box_of(rows[0])  # inside the old box: its cells still cover it
+        self._own(t, rows[0])
+        for row in rows[1:]:
+            slot = len(self._rows)
+            self._rows.append(row)
+            self._boxes.append(self._box_of(row))
             self._own(slot, row)
-            self._set_box(slot, row)
+            self._register(slot, self._boxes[slot])
 
     def _own(self, t, row):
         u, v, w = row
@@ -260,6 +271,56 @@ class SplitMesh:
         self._owner[(v, w)] = t
         self._owner[(w, u)] = t
 
-    def _set_box(self, t, row):
-        corners = self._xy[list(row)]
-        self._box[t] = (corners[:, 0].min(), corners[:, 0].max(), corners[:, 1].min(), corners[:, 1].max())
+    def _box_of(self, row):
+        (ax, ay), (bx, by), (cx, cy) = (self._xy[i] for i in row)
+        return min(ax, bx, cx), max(ax, bx, cx), min(ay, by, cy), max(ay, by, cy)
+
+    def _register(self, t, box):
+        i0, j0 = self._grid.cell_ij(box[0], box[2])
+        i1, j1 = self._grid.cell_ij(box[1], box[3])
+        if (i1 - i0 + 1) * (j1 - j0 + 1) > self.BIG_BOX:
+            self._big.append(t)
+            return
+        for i in range(i0, i1 + 1):
+            for j in range(j0, j1 + 1):
+                self._cells.setdefault(i * self._grid.side + j, []).append(t)
+
+
+class Grid:
+    """A uniform grid of about `cells` square-ish cells over the box of float points.
+
+    ``cell_ij`` is monotone in each coordinate (a subtraction, a product by a positive constant and
+    a clamp, each monotone in IEEE arithmetic), which is all the candidate search needs.
+    """
+
+    def __init__(self, xy, cells):
+        xs = [x for x, _ in xy] or [0.0]
+        ys = [y for _, y in xy] or [0.0]
+        self._x0, self._y0 = min(xs), min(ys)
+        self.side = max(1, int(cells ** 0.5))
+        self._sx = self._scale(max(xs) - self._x0)
+        self._sy = self._scale(max(ys) - self._y0)
+
+    def _scale(self, span):
+        if not (0.0 < span < float("inf")):
+            return 0.0  # one column (or row): nothing to spread, or a span beyond float range
+        return self.side / span
+
+    def _index(self, v, v0, scale):
+        if scale == 0.0:
+            return 0
+        c = (v - v0) * scale
+        return 0 if c < 0 else self.side - 1 if c >= self.side else int(c)
+
+    def cell_ij(self, x, y):
+        return self._index(x, self._x0, self._sx), self._index(y, self._y0, self._sy)
+
+    def cell(self, x, y):
+        i, j = self.cell_ij(x, y)
+        return i * self.side + j
+
+
+def finite_float(v):
+    """The nearest double to an exact number, clamped to the finite range (still monotone)."""
+    f = to_float(v)
+    return max(-sys.float_info.max, min(sys.float_info.max, f))
