@@ -2,5 +2,7 @@
 the angle / aspect / edge-length report (``quality``, floats for people, no decisions).
 
 May import: ``predicates``' public API, ``earclip_exact.errors``, ``earclip_exact.result``,
-numpy and the standard library; never the triangulator's internals or the validator.
+the compiled core through its glue ``earclip_exact.triangulator.core`` (the flips run there:
+``refine_triangles``), numpy and the standard library; never the triangulator's other internals
+or the validator.
 """
