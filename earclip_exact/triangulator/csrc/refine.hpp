@@ -62,7 +62,8 @@ namespace eec {
 namespace refine_detail {
 
 // Directed edge (u, v) -> apex w: open addressing with linear probing and backward-shift
-// deletion (no tombstones, so the probe lengths do not grow with the number of flips).
+// deletion (no tombstones, so the probe lengths do not grow with the number of flips). A slot
+// holds the whole entry (u, v, w), so a lookup touches one cache line.
 class ApexMap {
    public:
     static constexpr Index absent = -1;
@@ -70,72 +71,64 @@ class ApexMap {
     explicit ApexMap(std::size_t entries) {
         std::size_t cap = 16;
         int bits = 4;
-        while (cap < 2 * entries + 2) {  // load factor at most 1/2
+        while (cap < entries + entries / 2 + 2) {  // load factor at most 2/3
             cap <<= 1;
             ++bits;
         }
         shift_ = 64 - bits;
         mask_ = cap - 1;
-        keys_.assign(cap, empty);
-        apex_.assign(cap, absent);
+        slots_.assign(cap, Slot{absent, absent, absent});
     }
 
     Index get(Index u, Index v) const {
-        const std::uint64_t k = key(u, v);
-        for (std::size_t i = home(k);; i = (i + 1) & mask_) {
-            if (keys_[i] == k) return apex_[i];
-            if (keys_[i] == empty) return absent;
+        for (std::size_t i = home(u, v);; i = (i + 1) & mask_) {
+            const Slot& s = slots_[i];
+            if (s.u == u && s.v == v) return s.w;
+            if (s.u == absent) return absent;
         }
     }
 
     // Insert (u, v) -> w; false (and no change) when (u, v) is there already.
     bool insert(Index u, Index v, Index w) {
-        const std::uint64_t k = key(u, v);
-        std::size_t i = home(k);
-        for (; keys_[i] != empty; i = (i + 1) & mask_)
-            if (keys_[i] == k) return false;
-        keys_[i] = k;
-        apex_[i] = w;
+        std::size_t i = home(u, v);
+        for (; slots_[i].u != absent; i = (i + 1) & mask_)
+            if (slots_[i].u == u && slots_[i].v == v) return false;
+        slots_[i] = Slot{u, v, w};
         ++size_;
-        assert(2 * size_ < keys_.size());
+        assert(3 * size_ <= 2 * slots_.size());
         return true;
     }
 
     // Insert or overwrite (u, v) -> w.
     void set(Index u, Index v, Index w) {
-        const std::uint64_t k = key(u, v);
-        std::size_t i = home(k);
-        for (; keys_[i] != empty; i = (i + 1) & mask_) {
-            if (keys_[i] == k) {
-                apex_[i] = w;
+        std::size_t i = home(u, v);
+        for (; slots_[i].u != absent; i = (i + 1) & mask_) {
+            if (slots_[i].u == u && slots_[i].v == v) {
+                slots_[i].w = w;
                 return;
             }
         }
-        keys_[i] = k;
-        apex_[i] = w;
+        slots_[i] = Slot{u, v, w};
         ++size_;
-        assert(2 * size_ < keys_.size());
+        assert(3 * size_ <= 2 * slots_.size());
     }
 
     // Remove (u, v), which must be present; later entries of its probe run shift back.
     void erase(Index u, Index v) {
-        const std::uint64_t k = key(u, v);
-        std::size_t i = home(k);
-        while (keys_[i] != k) {
-            assert(keys_[i] != empty);
+        std::size_t i = home(u, v);
+        while (!(slots_[i].u == u && slots_[i].v == v)) {
+            assert(slots_[i].u != absent);
             i = (i + 1) & mask_;
         }
-        for (std::size_t j = (i + 1) & mask_; keys_[j] != empty; j = (j + 1) & mask_) {
-            const std::size_t h = home(keys_[j]);
+        for (std::size_t j = (i + 1) & mask_; slots_[j].u != absent; j = (j + 1) & mask_) {
+            const std::size_t h = home(slots_[j].u, slots_[j].v);
             // entry j may fill the hole i unless its home lies cyclically in (i, j]
             const bool stays = (i < j) ? (i < h && h <= j) : (i < h || h <= j);
             if (stays) continue;
-            keys_[i] = keys_[j];
-            apex_[i] = apex_[j];
+            slots_[i] = slots_[j];
             i = j;
         }
-        keys_[i] = empty;
-        apex_[i] = absent;
+        slots_[i] = Slot{absent, absent, absent};
         --size_;
     }
 
@@ -144,23 +137,20 @@ class ApexMap {
     // f(u, v, w) for every entry, in slot order.
     template <class F>
     void for_each(F f) const {
-        for (std::size_t i = 0; i < keys_.size(); ++i)
-            if (keys_[i] != empty)
-                f(static_cast<Index>(keys_[i] >> 32), static_cast<Index>(keys_[i] & 0xffffffffu),
-                  apex_[i]);
+        for (const Slot& s : slots_)
+            if (s.u != absent) f(s.u, s.v, s.w);
     }
 
    private:
-    static constexpr std::uint64_t empty = ~std::uint64_t{0};  // ids are < 2^31: never a key
-    static std::uint64_t key(Index u, Index v) {
-        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(u)) << 32) |
-               static_cast<std::uint32_t>(v);
-    }
-    std::size_t home(std::uint64_t k) const {  // Fibonacci hashing: the high bits of k * 2^64/phi
+    struct Slot {
+        Index u, v, w;  // u == absent: an empty slot (ids are never negative)
+    };
+    std::size_t home(Index u, Index v) const {  // Fibonacci hashing: the high bits of k * 2^64/phi
+        const std::uint64_t k = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(u)) << 32) |
+                                static_cast<std::uint32_t>(v);
         return static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> shift_);
     }
-    std::vector<std::uint64_t> keys_;
-    std::vector<Index> apex_;
+    std::vector<Slot> slots_;
     std::size_t mask_ = 0;
     std::size_t size_ = 0;
     int shift_ = 0;
@@ -203,6 +193,21 @@ int find_canonical_frame(const P& pts, const ApexMap& apex) {
     for (Index i = 0; i < pts.size(); ++i)
         if (is_used[static_cast<std::size_t>(i)]) used.push_back(i);
 
+    // Sorted lists compare by their smallest elements first: only the frames whose smallest
+    // key is the least of the eight are sorted in full (all eight for a symmetric vertex set).
+    std::vector<int> tied;
+    std::vector<Index> least(8, 0);
+    for (int f = 0; f < 8 && !used.empty(); ++f) {
+        Index lo = used[0];
+        for (Index i : used)
+            if (compare_keys(pts, i, frames[f], lo, frames[f]) < 0) lo = i;
+        least[f] = lo;
+        const int c = tied.empty() ? -1 : compare_keys(pts, lo, frames[f], least[tied[0]], frames[tied[0]]);
+        if (c < 0) tied.assign(1, f);
+        else if (c == 0) tied.push_back(f);
+    }
+    if (tied.size() <= 1) return tied.empty() ? 0 : tied[0];
+
     auto sorted_in = [&](int f) {
         std::vector<Index> ids = used;
         std::sort(ids.begin(), ids.end(), [&](Index p, Index q) {
@@ -210,9 +215,12 @@ int find_canonical_frame(const P& pts, const ApexMap& apex) {
         });
         return ids;
     };
-    std::vector<int> tied{0};
-    std::vector<Index> best = sorted_in(0);
-    for (int f = 1; f < 8; ++f) {
+    std::vector<int> candidates;
+    candidates.swap(tied);
+    tied.push_back(candidates[0]);
+    std::vector<Index> best = sorted_in(candidates[0]);
+    for (std::size_t t = 1; t < candidates.size(); ++t) {
+        const int f = candidates[t];
         std::vector<Index> ids = sorted_in(f);
         int c = 0;
         for (std::size_t i = 0; i < ids.size() && !c; ++i)
