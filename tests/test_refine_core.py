@@ -18,7 +18,8 @@ from earclip_exact.errors import InputError
 from earclip_exact.mesh.refinement import refine
 from earclip_exact.result import Triangulation
 from earclip_exact import validate
-from earclip_exact.triangulator.core import exact_arguments, float_coordinates, refine_triangles
+from earclip_exact.triangulator.core import _float_array as float_coordinates
+from earclip_exact.triangulator.core import exact_arguments, refine_triangles
 from test_refine import (COCIRCULAR, circle_lattice_ring, count_ties, incircle_exact, interior_quads,
                          orient_exact)
 

@@ -6,7 +6,7 @@
 //   Python is touched, so the binding releases the GIL around the work.
 // * ExactPoints: coordinates that are not all such doubles (integers beyond 2^53, Fractions, the
 //   rational crossing points of fill rules, doubles outside the safe domain). Comparisons use
-//   exact ranks computed by Python (rank of x among all distinct x values, same for y); orient2d
+//   exact ranks computed by Python (all coordinates on one signed scale, see the constructor); orient2d
 //   and incircle are answered by an Oracle (the binding calls the exact Python predicates, GIL
 //   held). Float approximations, monotone in the exact values and finite, feed the spatial grids.
 //
