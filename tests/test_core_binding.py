@@ -59,9 +59,9 @@ def test_values_outside_the_safe_domain_are_refused(value):
         _core.triangulate_loops_f64(xy, np.array([0, 1, 2, 3]), np.array([0, 4]))
     with pytest.raises(ValueError):
         _core.boundary_f64(xy, np.array([0, 4]), np.array([1], dtype=np.uint8))
-    # the one-call pipeline answers OUT_OF_DOMAIN (status 8) naming the vertex: the glue goes exact
+    # the one-call pipeline answers OUT_OF_DOMAIN (status 9) naming the vertex: the glue goes exact
     status, where, _ = _core.triangulate_f64(xy, np.array([0, 4]), np.array([1], dtype=np.uint8))
-    assert (status, where) == (8, (2,))
+    assert (status, where) == (9, (2,))
 
 
 def test_triangle_ids_out_of_range_raise():

@@ -46,31 +46,32 @@ that could let two flips undo each other.
 
 Interior points
 ---------------
-``insert_points`` locates each point exactly, splits its triangle in three (or the two
-triangles on its edge in four), then runs the same flips over every interior edge, with the
+``insert_points`` locates each point exactly (a uniform grid of float boxes picks the candidate
+triangles, exact ``orient2d`` decides), splits its triangle in three (or the two triangles on its
+edge in four), then runs the same flips over every interior edge, with the
 frame chosen over all vertices: the result is the canonical CDT of the region and the points.
 
-Data layout
+Where it runs
 ------------
-One dict ``apex`` maps a directed edge, as the integer key ``u * n + v``, to the third corner w
-of the counter-clockwise triangle (u, v, w). The twin key ``v * n + u`` gives the triangle on the
-other side; a flip rewrites six entries and deletes two. A stack of undirected edges holds the
-edges to check.
+The flips run in the compiled core (``triangulator/csrc/refine.hpp``, through
+``triangulator.core.refine_triangles``): float64 coordinates in the predicates' safe domain take
+the GIL-free float path, anything else (big integers, Fractions, crossing points) the exact path
+with callbacks to ``predicates``. Both are one implementation, so their results are identical.
 """
 from fractions import Fraction
 import numbers
+import sys
 
 import numpy as np
 
-from predicates import Sign, incircle, orient2d
+from predicates import Sign, orient2d, to_float
 
 from ..errors import InputError
 from ..result import Triangulation
+from ..triangulator.core import refine_triangles
 
-POSITIVE = Sign.POSITIVE
 ZERO = Sign.ZERO
 NEGATIVE = Sign.NEGATIVE
-FRAMES = tuple((swap, sx, sy) for swap in (False, True) for sx in (1, -1) for sy in (1, -1))
 
 
 def refine(triangulation):
@@ -90,6 +91,12 @@ def refine(triangulation):
         by the rule in the module docstring. Each triangle starts at its smallest vertex index and
         the rows are sorted.
 
+    Raises
+    ------
+    InputError
+        A triangle that is not counter-clockwise with positive area, two triangles sharing a
+        directed edge, or an index out of range: not a triangulation.
+
     Examples
     --------
     >>> from earclip_exact.result import Triangulation
@@ -99,11 +106,7 @@ def refine(triangulation):
     [[0, 1, 2], [0, 2, 3]]
     """
     points = triangulation.points
-    n = len(points)
-    apex = build_apex_map(triangulation.triangles, n)
-    ties = TieBreaker(points, apex, n)
-    flip_to_delaunay(apex, list_interior_edges(apex, n), points, n, ties)
-    return Triangulation(triangulation.vertices.copy(), triangles_from_apex(apex, n),
+    return Triangulation(triangulation.vertices.copy(), refine_triangles(points, triangulation.triangles),
                          list(points), triangulation.n_input)
 
 
@@ -148,15 +151,13 @@ def insert_points(triangulation, points):
     """
     new = [read_point(p, k) for k, p in enumerate(points)]
     exact_points = list(triangulation.points) + new
-    n = len(exact_points)
     mesh = SplitMesh(triangulation.triangles, triangulation.vertices, exact_points,
                      capacity=len(triangulation.triangles) + 2 * len(new))
     for k in range(len(new)):
         mesh.insert(len(triangulation.points) + k, k)
-    apex = build_apex_map(mesh.triangles(), n)
-    flip_to_delaunay(apex, list_interior_edges(apex, n), exact_points, n, TieBreaker(exact_points, apex, n))
-    rows = np.array([(float(x), float(y)) for x, y in new], dtype=np.float64).reshape(-1, 2)
-    return Triangulation(np.vstack([triangulation.vertices, rows]), triangles_from_apex(apex, n),
+    triangles = refine_triangles(exact_points, mesh.triangles())
+    rows = np.array([(to_float(x), to_float(y)) for x, y in new], dtype=np.float64).reshape(-1, 2)
+    return Triangulation(np.vstack([triangulation.vertices, rows]), triangles,
                          exact_points, triangulation.n_input)
 
 
@@ -184,12 +185,17 @@ def read_coordinate(v, p, k):
 
 
 class SplitMesh:
-    """Triangles under insertion: flat triangle rows, directed edge -> triangle, float boxes.
+    """Triangles under insertion: flat triangle rows, directed edge -> triangle, a grid of float boxes.
 
-    The boxes of the float64 corners only pick candidates: rounding to nearest is monotone, so a
-    point inside an exact triangle has its rounded coordinates inside the rounded box. Every
-    decision is an exact ``orient2d``.
+    The grid only picks candidates; every decision is an exact ``orient2d``. Why it misses
+    nothing: rounding to nearest is monotone, so a point inside an exact triangle has its rounded
+    coordinates inside the box of the rounded corners, and ``cell`` (monotone in each coordinate)
+    puts it in a cell that the box covers. A triangle keeps its cells when it is split, since its
+    pieces lie inside its box. A box covering more than ``BIG_BOX`` cells (the long slivers of
+    ear clipping) goes to a list that every point checks instead.
     """
+
+    BIG_BOX = 64
 
     def __init__(self, triangles, vertices, points, capacity):
         self._rows = [tuple(row) for row in np.asarray(triangles, dtype=np.int64).tolist()]
@@ -197,12 +203,14 @@ class SplitMesh:
         self._owner = {}
         for t, row in enumerate(self._rows):
             self._own(t, row)
-        self._xy = np.vstack([np.asarray(vertices, dtype=np.float64).reshape(-1, 2),
-                              np.array([(float(x), float(y)) for x, y in points[len(vertices):]],
-                                       dtype=np.float64).reshape(-1, 2)])
-        self._box = np.empty((max(capacity, 1), 4), dtype=np.float64)
-        for t, row in enumerate(self._rows):
-            self._set_box(t, row)
+        self._xy = np.asarray(vertices, dtype=np.float64).reshape(-1, 2).tolist() \
+            + [(finite_float(x), finite_float(y)) for x, y in points[len(vertices):]]
+        self._boxes = [self._box_of(row) for row in self._rows]
+        self._grid = Grid(self._xy, max(capacity, 1))
+        self._cells = {}
+        self._big = []
+        for t, box in enumerate(self._boxes):
+            self._register(t, box)
 
     def triangles(self):
         return self._rows
@@ -210,7 +218,7 @@ class SplitMesh:
     def insert(self, i, k):
         """Split the triangle(s) that vertex i (the k-th new point) lies in; InputError if it can't."""
         p = self._points[i]
-        t, edge = self.locate(p, k)
+        t, edge = self.locate(p, self._xy[i], k)
         if edge is None:
             u, v, w = self._rows[t]
             self._replace(t, [(u, v, i), (v, w, i), (w, u, i)])
@@ -223,12 +231,13 @@ class SplitMesh:
         self._replace(t, [(u, i, w), (i, v, w)])
         self._replace(s, [(v, i, z), (i, u, z)])
 
-    def locate(self, p, k):
+    def locate(self, p, approx, k):
         """(triangle, None) when p is strictly inside it, (triangle, (u, v, w)) when on its edge uv."""
-        x, y = float(p[0]), float(p[1])
-        box = self._box[:len(self._rows)]
-        hits = np.flatnonzero((box[:, 0] <= x) & (x <= box[:, 1]) & (box[:, 2] <= y) & (y <= box[:, 3]))
-        for t in hits.tolist():
+        x, y = approx
+        for t in self._cells.get(self._grid.cell(x, y), []) + self._big:
+            x0, x1, y0, y1 = self._boxes[t]
+            if not (x0 <= x <= x1 and y0 <= y <= y1):
+                continue
             u, v, w = self._rows[t]
             signs = [orient2d(self._points[a], self._points[b], p) for a, b in ((u, v), (v, w), (w, u))]
             if NEGATIVE in signs:
@@ -243,17 +252,18 @@ class SplitMesh:
         raise InputError(f"{p!r} lies outside the region", where=f"point {k}")
 
     def _replace(self, t, rows):
-        """Put the first row in slot t and append the others, keeping the edge map and boxes."""
+        """Put the first row in slot t and append the others, keeping the edge map, boxes and grid."""
         for a, b in zip(self._rows[t], self._rows[t][1:] + self._rows[t][:1]):
             del self._owner[(a, b)]
-        slots = [t] + list(range(len(self._rows), len(self._rows) + len(rows) - 1))
-        for slot, row in zip(slots, rows):
-            if slot == len(self._rows):
-                self._rows.append(row)
-            else:
-                self._rows[slot] = row
+        self._rows[t] = rows[0]
+        self._boxes[t] = self._box_of(rows[0])  # inside the old box: its cells still cover it
+        self._own(t, rows[0])
+        for row in rows[1:]:
+            slot = len(self._rows)
+            self._rows.append(row)
+            self._boxes.append(self._box_of(row))
             self._own(slot, row)
-            self._set_box(slot, row)
+            self._register(slot, self._boxes[slot])
 
     def _own(self, t, row):
         u, v, w = row
@@ -261,131 +271,56 @@ class SplitMesh:
         self._owner[(v, w)] = t
         self._owner[(w, u)] = t
 
-    def _set_box(self, t, row):
-        corners = self._xy[list(row)]
-        self._box[t] = (corners[:, 0].min(), corners[:, 0].max(), corners[:, 1].min(), corners[:, 1].max())
+    def _box_of(self, row):
+        (ax, ay), (bx, by), (cx, cy) = (self._xy[i] for i in row)
+        return min(ax, bx, cx), max(ax, bx, cx), min(ay, by, cy), max(ay, by, cy)
+
+    def _register(self, t, box):
+        i0, j0 = self._grid.cell_ij(box[0], box[2])
+        i1, j1 = self._grid.cell_ij(box[1], box[3])
+        if (i1 - i0 + 1) * (j1 - j0 + 1) > self.BIG_BOX:
+            self._big.append(t)
+            return
+        for i in range(i0, i1 + 1):
+            for j in range(j0, j1 + 1):
+                self._cells.setdefault(i * self._grid.side + j, []).append(t)
 
 
-def build_apex_map(triangles, n):
-    """The dict {u * n + v: w} over the directed edges of the counter-clockwise triangles (u, v, w)."""
-    apex = {}
-    for u, v, w in np.asarray(triangles, dtype=np.int64).reshape(-1, 3).tolist():
-        apex[u * n + v] = w
-        apex[v * n + w] = u
-        apex[w * n + u] = v
-    return apex
+class Grid:
+    """A uniform grid of about `cells` square-ish cells over the box of float points.
 
-
-def list_interior_edges(apex, n):
-    """A flat stack [u0, v0, u1, v1, ...] of the edges with a triangle on both sides, each once."""
-    stack = []
-    for key in apex:
-        u, v = divmod(key, n)
-        if u < v and v * n + u in apex:
-            stack.append(u)
-            stack.append(v)
-    return stack
-
-
-def flip_to_delaunay(apex, stack, points, n, ties):
-    """Pop edges and flip every one that is not locally Delaunay, pushing the four edges around it."""
-    while stack:
-        b = stack.pop()
-        a = stack.pop()
-        c = apex.get(a * n + b)
-        d = apex.get(b * n + a)
-        if c is None or d is None:
-            continue  # a boundary edge, or an edge flipped away since it was pushed
-        if not is_flippable(points[a], points[b], points[c], points[d], ties):
-            continue
-        del apex[a * n + b]
-        del apex[b * n + a]
-        apex[a * n + d] = c
-        apex[d * n + c] = a
-        apex[c * n + a] = d
-        apex[d * n + b] = c
-        apex[b * n + c] = d
-        apex[c * n + d] = b
-        stack.extend((a, d, d, b, b, c, c, a))
-
-
-def is_flippable(pa, pb, pc, pd, ties):
-    """True when edge ab of triangles abc and bad should become cd: d in circle abc, quad convex."""
-    sign = incircle(pa, pb, pc, pd)
-    if sign is ZERO:
-        sign = ties.break_tie(pa, pb, pc, pd)
-    return (sign is POSITIVE and orient2d(pa, pd, pc) is POSITIVE
-            and orient2d(pd, pb, pc) is POSITIVE)
-
-
-def triangles_from_apex(apex, n):
-    """The triangles of the apex map, each from its smallest index, rows sorted (an int64 array)."""
-    rows = []
-    for key, w in apex.items():
-        u, v = divmod(key, n)
-        if u < v and u < w:
-            rows.append((u, v, w))
-    rows.sort()
-    return np.array(rows, dtype=np.int64).reshape(-1, 3)
-
-
-class TieBreaker:
-    """The symbolic-perturbation sign of a zero ``incircle``; finds the canonical frame on first use.
-
-    One is made per call of ``refine``, so no state outlives the call.
+    ``cell_ij`` is monotone in each coordinate (a subtraction, a product by a positive constant and
+    a clamp, each monotone in IEEE arithmetic), which is all the candidate search needs.
     """
 
-    def __init__(self, points, apex, n, frame=None):
-        self._points = points
-        self._apex = apex
-        self._n = n
-        self._frame = frame  # one of FRAMES; None: find_canonical_frame on the first tie
+    def __init__(self, xy, cells):
+        xs = [x for x, _ in xy] or [0.0]
+        ys = [y for _, y in xy] or [0.0]
+        self._x0, self._y0 = min(xs), min(ys)
+        self.side = max(1, int(cells ** 0.5))
+        self._sx = self._scale(max(xs) - self._x0)
+        self._sy = self._scale(max(ys) - self._y0)
 
-    def break_tie(self, pa, pb, pc, pd):
-        """Sign of incircle(a, b, c, d) with every lift raised by eps**rank; the input sign was zero.
+    def _scale(self, span):
+        if not (0.0 < span < float("inf")):
+            return 0.0  # one column (or row): nothing to spread, or a span beyond float range
+        return self.side / span
 
-        ``incircle`` is alternating in its four arguments and raising the lift of its last argument
-        by a positive amount makes it NEGATIVE when a, b, c are counter-clockwise; so with the
-        i-th point dominant the sign is that of an ``orient2d`` of the other three, in the order
-        that brings point i last. A repeated point (an orient2d of zero) is left as a tie.
-        """
-        if self._frame is None:
-            self._frame = find_canonical_frame(self._points, self._apex, self._n)
-        swap, sx, sy = self._frame
-        keys = [frame_key(p, swap, sx, sy) for p in (pa, pb, pc, pd)]
-        first = keys.index(min(keys))
-        if first == 3:
-            return Sign(-orient2d(pa, pb, pc))
-        if first == 0:
-            return orient2d(pd, pb, pc)
-        if first == 1:
-            return orient2d(pa, pd, pc)
-        return orient2d(pa, pb, pd)
+    def _index(self, v, v0, scale):
+        if scale == 0.0:
+            return 0
+        c = (v - v0) * scale
+        return 0 if c < 0 else self.side - 1 if c >= self.side else int(c)
 
+    def cell_ij(self, x, y):
+        return self._index(x, self._x0, self._sx), self._index(y, self._y0, self._sy)
 
-def frame_key(p, swap, sx, sy):
-    """The point p in a frame: (x, y) -> (sx * x, sy * y), then swapped; exact for every number type."""
-    x, y = p
-    x, y = sx * x, sy * y
-    return (y, x) if swap else (x, y)
+    def cell(self, x, y):
+        i, j = self.cell_ij(x, y)
+        return i * self.side + j
 
 
-def find_canonical_frame(points, apex, n):
-    """The frame among the eight making the sorted used vertices, then sorted boundary edges, smallest.
-
-    Ties between frames (a symmetric region) go to the first in ``FRAMES``.
-    """
-    used = sorted({key // n for key in apex})
-    best = None
-    for frame in FRAMES:
-        key = sorted(frame_key(points[i], *frame) for i in used)
-        if best is None or key < best[0]:
-            best = (key, [frame])
-        elif key == best[0]:
-            best[1].append(frame)
-    frames = best[1]
-    if len(frames) == 1:
-        return frames[0]
-    edges = [divmod(key, n) for key in apex if (key % n) * n + key // n not in apex]
-    return min(frames, key=lambda f: sorted(sorted((frame_key(points[u], *f), frame_key(points[v], *f)))
-                                             for u, v in edges))
+def finite_float(v):
+    """The nearest double to an exact number, clamped to the finite range (still monotone)."""
+    f = to_float(v)
+    return max(-sys.float_info.max, min(sys.float_info.max, f))
