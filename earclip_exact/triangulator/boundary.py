@@ -158,8 +158,8 @@ def boundary_after_failure(polygon, failure):
     def vertex(i):
         return (xs[i], ys[i])
 
-    def fail(reason, bases, origins):
-        found = find_witness(bases, rings.edges, points)
+    def fail(reason, bases, origins, found=None):
+        found = found or find_witness(bases, rings.edges, points)
         if found is None:  # cannot happen: the checks only fail where w leaves {0, 1}
             raise AssertionError(f"no witness found for an ill-formed polygon ({reason})")
         witness, w = found
@@ -178,8 +178,9 @@ def boundary_after_failure(polygon, failure):
     a, b, c, d = (tuple(map(Fraction, vertex(i))) for i in where[:4])
     x = _crossing_point(a, b, c, d)
     involved = list(where[4:6])
-    if find_witness([x], rings.edges, points) is not None:
-        fail("edges cross", [x], involved)
+    found = find_witness([x], rings.edges, points)
+    if found is not None:
+        fail("edges cross", [x], involved, found)
     # Three or more edges through one point, alternating in and out: w stays in {0, 1} there,
     # and the region needs the crossing point as a vertex of its own. The exact arrangement
     # finds every crossing; any other place where w leaves {0, 1} is reported.

@@ -6,12 +6,18 @@ to name where an ill-formed polygon fails, and to fix the base winding of each c
 fill-rule builder uses ``winding_left_of`` for the same base.
 """
 import functools
+import math
+import sys
 from fractions import Fraction
 
-from predicates import orient2d
+import numpy as np
+from predicates import orient2d, to_float
 
 from .planar import bounding_box
 from .spatial import Grid
+
+
+_FLOAT_MAX = sys.float_info.max
 
 
 def _half(dx, dy):
@@ -47,14 +53,15 @@ def find_witness(bases, edges, points):
     Around each base point, one probe goes into each sector between the edges through it, at
     half the distance to the nearest other edge along the probe, so the probe lands in the face
     that the sector opens into; its winding number is then counted exactly. Returns
-    (point, winding) or None.
+    (point, winding) or None. Candidate edges come from float boxes (numpy, a filter only: a
+    monotone rounding never drops a true candidate), every decision is exact.
     """
-    grid = edge_grid(edges, points)
+    boxes = EdgeBoxes(edges, points)
     for base in bases:
         base = (Fraction(base[0]), Fraction(base[1]))
         directions = []
         through = set()
-        for k in set(grid.query_box(base[0], base[1], base[0], base[1])):
+        for k in boxes.query(base[0], base[1], base[0], base[1]):
             a, b = edges[k]
             pa, pb = points[a], points[b]
             if _ray_through_base(base, pa, pb):
@@ -65,8 +72,8 @@ def find_witness(bases, edges, points):
         for d in _sector_probes(directions):
             end = (base[0] + d[0], base[1] + d[1])
             nearest = Fraction(1)
-            for k in set(grid.query_box(min(base[0], end[0]), min(base[1], end[1]),
-                                        max(base[0], end[0]), max(base[1], end[1]))):
+            for k in boxes.query(min(base[0], end[0]), min(base[1], end[1]),
+                                 max(base[0], end[0]), max(base[1], end[1])):
                 if k in through:
                     continue
                 a, b = edges[k]
@@ -75,10 +82,63 @@ def find_witness(bases, edges, points):
                     nearest = hit
             t = nearest / 2
             p = (base[0] + t * d[0], base[1] + t * d[1])
-            w = winding_at(p, edges, points, grid)
+            w = _winding_by_boxes(p, edges, points, boxes)
             if w not in (0, 1):
                 return p, w
     return None
+
+
+class EdgeBoxes:
+    """Float bounding boxes of the edges in numpy arrays: candidate edges for a box or a row."""
+
+    def __init__(self, edges, points):
+        approx = np.array([(_approx(x), _approx(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
+        ends = np.array(edges, dtype=np.int64).reshape(-1, 2)
+        pa, pb = approx[ends[:, 0]], approx[ends[:, 1]]
+        self.lo = np.minimum(pa, pb)
+        self.hi = np.maximum(pa, pb)
+
+    def query(self, x0, y0, x1, y1):
+        """Indices of the edges whose box meets the closed box (a superset of the true ones)."""
+        x0, y0, x1, y1 = _approx(x0), _approx(y0), _approx(x1), _approx(y1)
+        lo, hi = self.lo, self.hi
+        keep = (lo[:, 0] <= x1) & (hi[:, 0] >= x0) & (lo[:, 1] <= y1) & (hi[:, 1] >= y0)
+        return np.flatnonzero(keep).tolist()
+
+    def row_left(self, px, py):
+        """Indices of the edges that may cross the horizontal line through (px, py) at or left of it."""
+        x, y = _approx(px), _approx(py)
+        lo, hi = self.lo, self.hi
+        keep = (lo[:, 1] <= y) & (hi[:, 1] >= y) & (lo[:, 0] <= x)
+        return np.flatnonzero(keep).tolist()
+
+
+def _approx(value):
+    """Float approximation, monotone in the exact value, clamped to the finite range."""
+    if type(value) is float:
+        return value
+    try:
+        f = to_float(value)
+    except OverflowError:
+        f = math.inf if value > 0 else -math.inf
+    return min(max(f, -_FLOAT_MAX), _FLOAT_MAX)
+
+
+def _winding_by_boxes(p, edges, points, boxes):
+    """Winding number at p (``winding_at``'s rule) over the candidate edges of p's row."""
+    px, py = p
+    w = 0
+    for k in boxes.row_left(px, py):
+        a, b = edges[k]
+        ay = points[a][1]
+        by = points[b][1]
+        if ay <= py < by:
+            if orient2d(points[a], points[b], p) < 0:
+                w -= 1
+        elif by <= py < ay:
+            if orient2d(points[a], points[b], p) > 0:
+                w += 1
+    return w
 
 
 def _ray_through_base(base, a, b):
