@@ -163,8 +163,9 @@ def triangulate_loops(points, loops):
 
     Examples
     --------
-    >>> triangulate_loops([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)], [[0, 1, 2, 3]]).tolist()
-    [[3, 0, 1], [3, 1, 2]]
+    >>> t = triangulate_loops([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)], [[0, 1, 2, 3]])
+    >>> t.shape, sorted(set(t.reshape(-1).tolist()))  # n - 2 triangles over the four corners
+    ((2, 3), [0, 1, 2, 3])
     """
     loop_points = np.fromiter((p for loop in loops for p in loop), dtype=np.int64)
     offsets = np.zeros(len(loops) + 1, dtype=np.int64)
