@@ -139,7 +139,7 @@ def triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads=1):
             np.frombuffer(status, dtype=np.int8))
 
 
-def triangulate_loops(points, loops):
+def triangulate_loops(points, loops, method="earclip"):
     """Triangles of the region bounded by loops of point ids, as an int64 (m, 3) array of ids.
 
     Parameters
@@ -150,6 +150,9 @@ def triangulate_loops(points, loops):
         Closed loops of point ids with the region on their left, as the boundary pre-pass makes
         them: counter-clockwise loops bound faces, clockwise ones are their holes; no point in
         the open interior of an edge, no crossings.
+    method : {"earclip", "monotone"}
+        Hole bridges and ear clipping (csrc/loops.hpp), or the monotone sweep
+        (csrc/monotone.hpp, O(n log n) on every input).
 
     Returns
     -------
@@ -165,20 +168,33 @@ def triangulate_loops(points, loops):
     --------
     >>> triangulate_loops([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)], [[0, 1, 2, 3]]).tolist()
     [[3, 0, 1], [3, 1, 2]]
+    >>> triangulate_loops([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)], [[0, 1, 2, 3]],
+    ...                   method="monotone").tolist()
+    [[0, 1, 3], [3, 1, 2]]
     """
+    if method not in _LOOP_METHODS:
+        raise ValueError(f"method must be one of {', '.join(_LOOP_METHODS)}, got {method!r}")
+    on_floats, on_exact = _LOOP_METHODS[method]
     loop_points = np.fromiter((p for loop in loops for p in loop), dtype=np.int64)
     offsets = np.zeros(len(loops) + 1, dtype=np.int64)
     np.cumsum([len(loop) for loop in loops], out=offsets[1:])
     xy = _float_array(points)
     if xy is not None:
-        result = _core.triangulate_loops_f64(xy, loop_points, offsets)
+        result = on_floats(xy, loop_points, offsets)
     else:
-        result = _core.triangulate_loops_exact(*_exact_call(points, loop_points, offsets))
+        result = on_exact(*_exact_call(points, loop_points, offsets))
     if isinstance(result, tuple):
         status, where, message = result
         raise InternalError(f"{_STATUS.get(status, status)}: {message}", stage="core", where=where,
                             points=list(points), loops=[list(loop) for loop in loops])
     return np.frombuffer(result, dtype=np.int64).reshape(-1, 3).copy()
+
+
+# The core's entry points of each method of triangulate_loops: (float64 path, exact path).
+_LOOP_METHODS = {
+    "earclip": (_core.triangulate_loops_f64, _core.triangulate_loops_exact),
+    "monotone": (_core.triangulate_loops_monotone_f64, _core.triangulate_loops_monotone_exact),
+}
 
 
 def _exact_call(points, loop_points, offsets):

@@ -24,6 +24,7 @@
 
 #include "boundary.hpp"
 #include "loops.hpp"
+#include "monotone.hpp"
 #include "points.hpp"
 #include "refine.hpp"
 
@@ -307,6 +308,46 @@ PyObject* triangulate_loops_exact(PyObject*, PyObject* const* args, Py_ssize_t n
     eec::ExactPoints pts(ab.doubles(), rb.int64s(), n, &oracle);
     return run_triangles(false, [&](std::vector<eec::Triangle>& out) {
         out = eec::triangulate_loops(pts, ids, offsets);
+    });
+}
+
+// triangulate_loops_monotone_f64(xy, loop_points, loop_offsets): the sweep of monotone.hpp
+PyObject* triangulate_loops_monotone_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 3) {
+        PyErr_SetString(PyExc_TypeError,
+                        "triangulate_loops_monotone_f64(xy, loop_points, loop_offsets)");
+        return nullptr;
+    }
+    Buffer xy;
+    Index n;
+    std::vector<Index> ids;
+    std::vector<std::int64_t> offsets;
+    if (!xy.read(args[0], 'd', "xy") || !check_points(xy, n) || !check_safe_domain(xy) ||
+        !read_loops(args[1], args[2], n, ids, offsets))
+        return nullptr;
+    eec::FloatPoints pts(xy.doubles(), n);
+    return run_triangles(true, [&](std::vector<eec::Triangle>& out) {
+        out = eec::triangulate_monotone(pts, ids, offsets);
+    });
+}
+
+// triangulate_loops_monotone_exact(approx, ranks, loop_points, loop_offsets, orient_cb, incircle_cb)
+PyObject* triangulate_loops_monotone_exact(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+    if (nargs != 6) {
+        PyErr_SetString(PyExc_TypeError,
+                        "triangulate_loops_monotone_exact(approx, ranks, loop_points, loop_offsets, orient, incircle)");
+        return nullptr;
+    }
+    Buffer ab, rb;
+    Index n;
+    std::vector<Index> ids;
+    std::vector<std::int64_t> offsets;
+    if (!read_exact(args[0], args[1], ab, rb, n) || !read_loops(args[2], args[3], n, ids, offsets))
+        return nullptr;
+    PythonOracle oracle(args[4], args[5]);
+    eec::ExactPoints pts(ab.doubles(), rb.int64s(), n, &oracle);
+    return run_triangles(false, [&](std::vector<eec::Triangle>& out) {
+        out = eec::triangulate_monotone(pts, ids, offsets);
     });
 }
 
@@ -612,6 +653,10 @@ PyMethodDef methods[] = {
      "triangulate_loops_f64(xy, loop_points, loop_offsets) -> bytes | (status, where, message)"},
     {"triangulate_loops_exact", FASTCALL(triangulate_loops_exact), METH_FASTCALL,
      "triangulate_loops_exact(approx, ranks, loop_points, loop_offsets, orient, incircle)"},
+    {"triangulate_loops_monotone_f64", FASTCALL(triangulate_loops_monotone_f64), METH_FASTCALL,
+     "triangulate_loops_monotone_f64(xy, loop_points, loop_offsets) -> bytes | (status, where, message)"},
+    {"triangulate_loops_monotone_exact", FASTCALL(triangulate_loops_monotone_exact), METH_FASTCALL,
+     "triangulate_loops_monotone_exact(approx, ranks, loop_points, loop_offsets, orient, incircle)"},
     {"refine_f64", FASTCALL(refine_f64), METH_FASTCALL,
      "refine_f64(xy, triangles) -> bytes | (status, where, message)"},
     {"refine_exact", FASTCALL(refine_exact), METH_FASTCALL,
