@@ -78,6 +78,7 @@
 #include <iterator>
 #include <limits>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 #include "boundary.hpp"
@@ -92,6 +93,46 @@ enum Chain : std::uint8_t { LOWER = 0, UPPER = 1 };
 struct Entry {
     Index v;
     Chain chain;  // meaningless for a piece's first vertex while it is alone on the stack
+};
+
+// The loop points renumbered in sweep order (point k is the k-th event): compare_xy becomes an
+// integer comparison, and float coordinates are copied in that order so that the sweep reads
+// memory nearly in sequence (on large inputs the random order of the loops costs more than the
+// arithmetic). Exact point sets are asked through the original ids.
+template <class P>
+class SweepOrder {
+   public:
+    static constexpr bool exact_callbacks = P::exact_callbacks;
+    SweepOrder(const P& base, const std::vector<Index>& ids)
+        : base_(base), ids_(ids), copy_(coordinates(base, ids)),
+          local_(copy_.data(), static_cast<Index>(copy_.size() / 2)) {}
+    Index size() const { return static_cast<Index>(ids_.size()); }
+    Index id(Index k) const { return ids_[static_cast<size_t>(k)]; }
+    int orient(Index a, Index b, Index c) const {
+        if constexpr (std::is_same_v<P, FloatPoints>) {
+            return local_.orient(a, b, c);
+        } else {
+            return base_.orient(id(a), id(b), id(c));
+        }
+    }
+    int compare_xy(Index a, Index b) const { return (a > b) - (a < b); }
+
+   private:
+    static std::vector<double> coordinates(const P& base, const std::vector<Index>& ids) {
+        std::vector<double> xy;
+        if constexpr (std::is_same_v<P, FloatPoints>) {
+            xy.resize(2 * ids.size());
+            for (size_t k = 0; k < ids.size(); ++k) {
+                xy[2 * k] = base.x(ids[k]);
+                xy[2 * k + 1] = base.y(ids[k]);
+            }
+        }
+        return xy;
+    }
+    const P& base_;
+    const std::vector<Index>& ids_;
+    std::vector<double> copy_;
+    FloatPoints local_;
 };
 
 // Where w lies relative to a region at w's event.
@@ -201,7 +242,7 @@ class Sweep {
                 regions_[r] = {lo, -1};
                 return new_region(hi);
         }
-        fail(INTERNAL, {w}, "monotone: unknown case");
+        fail(INTERNAL, {pts_.id(w)}, "monotone: unknown case");
     }
 
    private:
@@ -213,7 +254,7 @@ class Sweep {
     // emitted counter-clockwise.
     void emit(Index a, Index b, Index c, int expected) {
         int s = pts_.orient(a, b, c);
-        if (s != expected) fail(INTERNAL, {a, b, c}, "monotone: a triangle of the stack method is not strictly oriented");
+        if (s != expected) fail(INTERNAL, {pts_.id(a), pts_.id(b), pts_.id(c)}, "monotone: a triangle of the stack method is not strictly oriented");
         if (s > 0)
             out_.push_back({a, b, c});
         else
@@ -260,7 +301,7 @@ class Sweep {
     // w is the last vertex of piece p: fan over the stack, the piece is done.
     void close(Index p, Index w) {
         std::vector<Entry>& st = pieces_[p];
-        if (st.size() < 2) fail(INTERNAL, {w}, "monotone: a piece closes with fewer than three vertices");
+        if (st.size() < 2) fail(INTERNAL, {pts_.id(w)}, "monotone: a piece closes with fewer than three vertices");
         fan(st, w);
         st.clear();
         free_pieces_.push_back(p);
@@ -328,59 +369,91 @@ std::vector<Triangle> triangulate_monotone(const P& pts, const std::vector<Index
         rank[static_cast<size_t>(events[k])] = static_cast<Index>(k);
     }
     const size_t ne = events.size();
-    std::vector<Index> start(ne + 1, 0), ending(ne, 0);
+    std::vector<Index> start(ne + 1, 0), ending(ne, 0), some_ending(ne, -1);
     for (Index e = 0; e < m; ++e) {
         ++start[static_cast<size_t>(rank[static_cast<size_t>(lo[e])]) + 1];
-        ++ending[static_cast<size_t>(rank[static_cast<size_t>(hi[e])])];
+        const size_t r = static_cast<size_t>(rank[static_cast<size_t>(hi[e])]);
+        ++ending[r];
+        some_ending[r] = e;
     }
     for (size_t k = 0; k < ne; ++k) start[k + 1] += start[k];
-    std::vector<Index> starting(static_cast<size_t>(m));
     {
+        // edges renumbered by their left end's event: the edges starting at event k are
+        // start[k] .. start[k + 1], and ends are event numbers
         std::vector<Index> fill(start.begin(), start.end() - 1);
-        for (Index e = 0; e < m; ++e) starting[static_cast<size_t>(fill[static_cast<size_t>(rank[static_cast<size_t>(lo[e])])]++)] = e;
+        std::vector<Index> new_lo(static_cast<size_t>(m)), new_hi(static_cast<size_t>(m));
+        std::vector<std::uint8_t> new_rightward(static_cast<size_t>(m));
+        for (Index e = 0; e < m; ++e) {
+            const Index j = fill[static_cast<size_t>(rank[static_cast<size_t>(lo[e])])]++;
+            new_lo[j] = rank[static_cast<size_t>(lo[e])];
+            new_hi[j] = rank[static_cast<size_t>(hi[e])];
+            new_rightward[j] = rightward[e];
+        }
+        lo.swap(new_lo);
+        hi.swap(new_hi);
+        rightward.swap(new_rightward);
+        for (Index j = 0; j < m; ++j) some_ending[static_cast<size_t>(hi[j])] = j;
     }
 
     std::vector<Triangle> out;
     out.reserve(static_cast<size_t>(m) + 2 * loop_offsets.size());
-    Sweep<P> sweep(pts, out);
-    using Cmp = Below<P>;
-    Cmp below_cmp{&pts, &lo, &hi};
-    std::set<Index, Cmp> status(below_cmp);
+    using Q = SweepOrder<P>;
+    const Q q(pts, events);
+    Sweep<Q> sweep(q, out);
+    using Cmp = Below<Q>;
+    Cmp below_cmp{&q, &lo, &hi};
+    using Status = std::set<Index, Cmp>;
+    Status status(below_cmp);
+    // Where each alive edge sits in the status: a point with edges ending at it finds its place
+    // from one of them, without a search (the edges ending at it are contiguous there).
+    std::vector<typename Status::iterator> where(static_cast<size_t>(m), status.end());
+    std::vector<std::uint8_t> alive(static_cast<size_t>(m), 0);
     std::vector<Index> region_above(static_cast<size_t>(m), -1);  // region above an edge
     std::vector<Index> left, right;
 
     auto region_of = [&](Index e) {
         Index r = region_above[static_cast<size_t>(e)];
-        if (r < 0) fail(INTERNAL, {lo[e], hi[e]}, "monotone: an inside interval without a region");
+        if (r < 0) fail(INTERNAL, {q.id(lo[e]), q.id(hi[e])}, "monotone: an inside interval without a region");
         return r;
     };
 
     for (size_t k = 0; k < ne; ++k) {
-        const Index w = events[k];
-        auto it = status.lower_bound(typename Cmp::At{w});
+        const Index w = static_cast<Index>(k);  // the event's point, numbered in sweep order
+        const std::int64_t point = events[k];   // its id, for failures
+        auto it = status.end();
+        if (ending[k] > 0) {
+            const Index e = some_ending[k];
+            if (!alive[static_cast<size_t>(e)])
+                fail(INTERNAL, {point}, "monotone: an edge ends before it starts");
+            it = where[static_cast<size_t>(e)];
+            while (it != status.begin() && hi[*std::prev(it)] == w) --it;
+        } else {
+            it = status.lower_bound(typename Cmp::At{w});
+        }
         const Index below = it == status.begin() ? -1 : *std::prev(it);
         left.clear();
         auto jt = it;
         while (jt != status.end() && hi[*jt] == w) left.push_back(*jt++);
         if (static_cast<Index>(left.size()) != ending[k])
-            fail(INTERNAL, {w}, "monotone: the edges ending at a point are not contiguous in the status");
-        right.assign(starting.begin() + start[k], starting.begin() + start[k + 1]);
+            fail(INTERNAL, {point}, "monotone: the edges ending at a point are not contiguous in the status");
+        right.clear();
+        for (Index e = start[k]; e < start[k + 1]; ++e) right.push_back(e);
         std::sort(right.begin(), right.end(), below_cmp);
         const size_t nl = left.size(), nr = right.size();
-        if (nl + nr == 0) fail(INTERNAL, {w}, "monotone: a point without edges");
+        if (nl + nr == 0) fail(INTERNAL, {point}, "monotone: a point without edges");
 
         // The interval below w is inside when the edge below is directed left to right.
         const bool below_inside = below != -1 && rightward[below];
         // Edges at w alternate: the first left (or right) edge bounds the interval below w.
         for (size_t j = 0; j < nl; ++j)
             if (static_cast<bool>(rightward[left[j]]) != (below_inside == (j % 2 == 1)))
-                fail(INTERNAL, {w}, "monotone: edges ending at a point do not alternate");
+                fail(INTERNAL, {point}, "monotone: edges ending at a point do not alternate");
         for (size_t j = 0; j < nr; ++j)
             if (static_cast<bool>(rightward[right[j]]) != (below_inside == (j % 2 == 1)))
-                fail(INTERNAL, {w}, "monotone: edges starting at a point do not alternate");
+                fail(INTERNAL, {point}, "monotone: edges starting at a point do not alternate");
         const bool above_inside = nl > 0 ? static_cast<bool>(rightward[left[nl - 1]]) : below_inside;
         if (nr > 0 && static_cast<bool>(rightward[right[nr - 1]]) != above_inside)
-            fail(INTERNAL, {w}, "monotone: the sectors of a point are inconsistent");
+            fail(INTERNAL, {point}, "monotone: the sectors of a point are inconsistent");
 
         const Index rb = below_inside ? region_of(below) : -1;
         Index rt = -1;
@@ -392,15 +465,20 @@ std::vector<Triangle> triangulate_monotone(const P& pts, const std::vector<Index
                 rt = region_of(left[nl - 1]);
                 sweep.add(rt, w, ON_LOWER);
             }
-            for (Index e : left) region_above[static_cast<size_t>(e)] = -1;
+            for (Index e : left) {
+                region_above[static_cast<size_t>(e)] = -1;
+                alive[static_cast<size_t>(e)] = 0;
+            }
             status.erase(it, jt);
         }
-        auto hint = jt;
-        for (Index e : right) status.insert(hint, e);
+        for (Index e : right) {  // sorted, all just below jt: each insertion is O(1) with the hint
+            where[static_cast<size_t>(e)] = status.insert(jt, e);
+            alive[static_cast<size_t>(e)] = 1;
+        }
 
         if (nl > 0 && nr == 0) {
             if (above_inside != below_inside)
-                fail(INTERNAL, {w}, "monotone: a point's sectors do not close around it");
+                fail(INTERNAL, {point}, "monotone: a point's sectors do not close around it");
             if (below_inside) sweep.merge(rb, rt);  // merge vertex
         } else if (nl > 0) {
             if (above_inside) region_above[static_cast<size_t>(right[nr - 1])] = rt;  // regular
@@ -412,6 +490,7 @@ std::vector<Triangle> triangulate_monotone(const P& pts, const std::vector<Index
                 region_above[static_cast<size_t>(right[j])] = sweep.new_region(sweep.new_piece(w));
     }
     if (!status.empty()) fail(INTERNAL, {}, "monotone: edges left in the status after the sweep");
+    for (Triangle& t : out) t = {q.id(t.a), q.id(t.b), q.id(t.c)};
     return out;
 }
 
