@@ -154,7 +154,7 @@ def slope(rows, k):
 def run_family(key, sizes, repeat, check_max_n, mapbox_max_n):
     label, make = FAMILIES[key]
     print(f"{key}: {label}", flush=True)
-    print("         n   pre-pass   earclip  monotone   mapbox  Triangle   tris  check", flush=True)
+    print("         n   pre-pass   earclip  monotone   mapbox  Triangle   tris  checks", flush=True)
     rows = []
     for n in sizes:
         prepared = Prepared(make(n))
@@ -164,7 +164,7 @@ def run_family(key, sizes, repeat, check_max_n, mapbox_max_n):
         tm, count, nm = run_method(prepared, prepared.monotone, repeat, check)
         tb, tt = peers(prepared.rings, repeat, mapbox_max_n)
         rows.append((prepared.count, (tp, te, tm, tb, tt)))
-        notes = nm if te is not None else f"{nm}; earclip: {ne}"
+        notes = f"monotone {nm}, earclip {ne}"
         print(f"  {prepared.count:8d} {fmt(tp)}  {fmt(te)}  {fmt(tm)} {fmt(tb)} {fmt(tt)} "
               f"{count:7d}  {notes}", flush=True)
     if len(rows) > 1:

@@ -36,9 +36,8 @@ def monotone(rings):
     loops = core.boundary_strict(polygon, ring_area_sign)
     if isinstance(loops, tuple):
         return None
-    result = core.triangulate_loops_monotone(polygon, loops)
-    assert not core.is_failure(result), result
-    return core.triangles_of(result).tolist()
+    points = list(zip(polygon.xs, polygon.ys))
+    return core.triangulate_loops(points, loops, method="monotone").tolist()
 
 
 def check(rings):
