@@ -14,7 +14,7 @@ from .triangulator.core import triangulate_loops
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 
-def triangulate(rings, *, fill_rule=None, refine=False, points=None):
+def triangulate(rings, *, fill_rule=None, refine=False, points=None, method=None):
     """Triangulate a polygon with holes exactly.
 
     Parameters
@@ -36,6 +36,12 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
         Extra vertices strictly inside the region (earcut's single-point holes, Steiner points),
         inserted after the input vertices; the result is then the constrained Delaunay
         triangulation with them. A point on the boundary or outside raises InputError.
+    method : {None, "auto", "monotone", "earclip"}
+        How the boundary is cut into triangles once the compiled pre-pass has checked it:
+        ``"monotone"``, an O(n log n) sweep into y-monotone pieces triangulated by the stack
+        method; ``"earclip"``, ear clipping with hole bridges; ``"auto"`` (the default, also for
+        None) picks the sweep, which measured faster on every benchmark family and size. Every
+        method meets the same contract and gives n - 2 + 2h triangles; the triangles differ.
 
     Returns
     -------
@@ -70,12 +76,13 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
     (7, 3)
     """
     _check_options(fill_rule, refine)
+    method = _check_method(method)
     polygon = read_polygon(rings)
     if fill_rule is None:
-        result = _triangulate_strict(polygon)
+        result = _triangulate_strict(polygon, method)
     else:
         from .triangulator.fillrule import build_fill_boundary
-        result = _finish(polygon, build_fill_boundary(polygon, fill_rule))
+        result = _finish(polygon, build_fill_boundary(polygon, fill_rule), method)
     points = None if points is None else list(points)
     if points:
         from .mesh.refinement import insert_points
@@ -112,17 +119,25 @@ def _check_options(fill_rule, refine):
         raise InputError(f"refine must be True or False, got {refine!r}")
 
 
-def _triangulate_strict(polygon):
+def _check_method(method):
+    if method is None:
+        return "auto"
+    if not isinstance(method, str) or method not in core.METHODS:
+        raise InputError(f"unknown method {method!r}; expected None or one of {core.METHODS}")
+    return method
+
+
+def _triangulate_strict(polygon, method="auto"):
     """The strict rule: one call of the compiled pipeline; on a failure, the error with its
     witness, or (three edges crossing at one point) the exact arrangement's boundary."""
-    raw = core.triangulate_strict(polygon, ring_area_sign)
+    raw = core.triangulate_strict(polygon, ring_area_sign, method)
     if not core.is_failure(raw):
         return _result(polygon, core.triangles_of(raw).copy())
-    return _finish(polygon, boundary_after_failure(polygon, raw))
+    return _finish(polygon, boundary_after_failure(polygon, raw), method)
 
 
-def _finish(polygon, boundary):
-    triangles = triangulate_loops(boundary.points, boundary.loops)
+def _finish(polygon, boundary, method="auto"):
+    triangles = triangulate_loops(boundary.points, boundary.loops, core.loop_method(method))
     rep = np.asarray(boundary.representative, dtype=np.int64)
     array = rep[triangles].reshape(-1, 3)
     return _result(polygon, array, boundary.new_points)

@@ -2,6 +2,8 @@
 import math
 
 import numpy as np
+import sys
+
 import pytest
 
 from earclip_exact import triangulate
@@ -9,6 +11,18 @@ from earclip_exact.errors import InputError, InvalidPolygonError
 from earclip_exact import validate
 from oracle import region_area2, triangles_area2, winding_number
 from test_triangulate_properties import check
+
+
+@pytest.fixture(autouse=True, params=["earclip", "monotone"])
+def method(request, monkeypatch):
+    """Every test here runs once per method ("auto" is the monotone sweep): the module's
+    ``triangulate`` takes that method."""
+    import functools
+    import earclip_exact
+    monkeypatch.setattr(sys.modules[__name__], "triangulate",
+                        functools.partial(earclip_exact.triangulate, method=request.param))
+    return request.param
+
 
 SQUARE = [(0, 0), (4, 0), (4, 4), (0, 4)]
 

@@ -7,6 +7,7 @@ outside the outer ring. For each, the witness point's winding number is recomput
 Fractions, independently of the triangulator.
 """
 import json
+import sys
 from pathlib import Path
 
 import pytest
@@ -15,6 +16,18 @@ from earclip_exact import triangulate
 from earclip_exact.errors import InvalidPolygonError
 from earclip_exact import validate
 from oracle import TRANSFORMS, on_some_edge, transform_rings, winding_number
+
+
+@pytest.fixture(autouse=True, params=["earclip", "monotone"])
+def method(request, monkeypatch):
+    """Every test here runs once per method ("auto" is the monotone sweep): the module's
+    ``triangulate`` takes that method."""
+    import functools
+    import earclip_exact
+    monkeypatch.setattr(sys.modules[__name__], "triangulate",
+                        functools.partial(earclip_exact.triangulate, method=request.param))
+    return request.param
+
 
 DATA = Path(__file__).parent / "data" / "earcut"
 FIXTURES = sorted(p.stem for p in DATA.glob("*.json") if p.stem != "expected")

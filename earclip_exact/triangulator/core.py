@@ -65,6 +65,16 @@ def exact_arguments(points):
     return approx, ranks, orient, circle
 
 
+METHODS = ("earclip", "monotone", "auto")
+_METHOD_CODE = {"earclip": 0, "monotone": 1, "auto": 2}
+
+
+def loop_method(method):
+    """The method that triangulates given loops: "auto" is the monotone sweep (measured faster
+    than ear clipping on every benchmark family and size; ARCHITECTURE.md)."""
+    return "monotone" if method == "auto" else method
+
+
 def triangles_of(result):
     """The (m, 3) int64 triangles of a successful core call."""
     return np.frombuffer(result, dtype=np.int64).reshape(-1, 3)
@@ -74,24 +84,26 @@ def is_failure(result):
     return type(result) is tuple
 
 
-def triangulate_strict(polygon, area_sign):
+def triangulate_strict(polygon, area_sign, method="auto"):
     """Run the strict pipeline of the core on a PolygonInput.
 
     Returns the core's raw result: bytes of triangles (input vertex indices) or a failure tuple.
-    `area_sign(xs, ys)` gives a ring's exact area sign for the exact path.
+    `area_sign(xs, ys)` gives a ring's exact area sign for the exact path; `method` is one of
+    ``METHODS``.
     """
+    code = _METHOD_CODE[method]
     starts = np.array(polygon.ring_starts, dtype=np.int64)
     outer = np.array(polygon.is_outer, dtype=np.uint8)
     xy = polygon.exact_float_xy()
     if xy is not None:
-        result = _core.triangulate_f64(xy, starts, outer)  # checks the safe domain itself
+        result = _core.triangulate_f64(xy, starts, outer, code)  # checks the safe domain itself
         if not (type(result) is tuple and result[0] == OUT_OF_DOMAIN):
             return result
     points = list(zip(polygon.xs, polygon.ys))
     approx, ranks, orient, circle = exact_arguments(points)
     signs = np.array([area_sign(polygon.xs[a:b], polygon.ys[a:b])
                       for a, b in zip(polygon.ring_starts, polygon.ring_starts[1:])], dtype=np.int64)
-    return _core.triangulate_exact(approx, ranks, starts, outer, signs, orient, circle)
+    return _core.triangulate_exact(approx, ranks, starts, outer, signs, orient, circle, code)
 
 
 def boundary_strict(polygon, area_sign):
@@ -119,7 +131,7 @@ def midpoint(p, q):
     return ((Fraction(p[0]) + Fraction(q[0])) / 2, (Fraction(p[1]) + Fraction(q[1])) / 2)
 
 
-def triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads=1):
+def triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads=1, method="auto"):
     """The strict pipeline on many float64 polygons at once, on `threads` native threads.
 
     ``coords`` (N, 2) float64, ``ring_offsets`` (R + 1) into coords, ``polygon_offsets`` (P + 1)
@@ -134,7 +146,7 @@ def triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads=1):
     coords = np.ascontiguousarray(coords, dtype=np.float64)
     tri, offsets, status = _core.triangulate_many_f64(
         coords, np.ascontiguousarray(ring_offsets, dtype=np.int64),
-        np.ascontiguousarray(polygon_offsets, dtype=np.int64), int(threads))
+        np.ascontiguousarray(polygon_offsets, dtype=np.int64), int(threads), _METHOD_CODE[method])
     return (np.frombuffer(tri, dtype=np.int64).reshape(-1, 3), np.frombuffer(offsets, dtype=np.int64),
             np.frombuffer(status, dtype=np.int8))
 

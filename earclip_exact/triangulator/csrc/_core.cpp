@@ -448,45 +448,71 @@ PyObject* boundary_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
                [&] { return loops_to_tuple(loops); });
 }
 
-// triangulate_f64(xy, ring_starts, is_outer): the whole strict pipeline on float64 points
+// The method of the last stage: 0 ear clipping (loops.hpp), 1 the monotone sweep (monotone.hpp),
+// 2 "auto", which is the sweep: it measured faster than ear clipping on every benchmark family
+// and size (ARCHITECTURE.md, "Choosing the method").
+enum Method : int { EARCLIP = 0, MONOTONE = 1, AUTO = 2 };
+
+bool read_method(PyObject* const* args, Py_ssize_t nargs, Py_ssize_t at, int& method) {
+    method = AUTO;
+    if (nargs <= at) return true;
+    long m = PyLong_AsLong(args[at]);
+    if (m == -1 && PyErr_Occurred()) return false;
+    if (m < 0 || m > 2) {
+        PyErr_SetString(PyExc_ValueError, "method must be 0 (earclip), 1 (monotone) or 2 (auto)");
+        return false;
+    }
+    method = static_cast<int>(m);
+    return true;
+}
+
+template <class P>
+std::vector<eec::Triangle> triangulate_by(const P& pts, const eec::BoundaryLoops& loops, int method) {
+    if (method == EARCLIP) return eec::triangulate_loops(pts, loops.points, loops.offsets);
+    return eec::triangulate_monotone(pts, loops.points, loops.offsets);
+}
+
+// triangulate_f64(xy, ring_starts, is_outer[, method]): the whole strict pipeline on float64 points
 PyObject* triangulate_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
-    if (nargs != 3) {
-        PyErr_SetString(PyExc_TypeError, "triangulate_f64(xy, ring_starts, is_outer)");
+    if (nargs != 3 && nargs != 4) {
+        PyErr_SetString(PyExc_TypeError, "triangulate_f64(xy, ring_starts, is_outer[, method])");
         return nullptr;
     }
     Buffer xy;
     Index n;
     Rings rings;
+    int method;
     if (!xy.read(args[0], 'd', "xy") || !check_points(xy, n) ||
-        !rings.read(args[1], args[2], nullptr, n))
+        !rings.read(args[1], args[2], nullptr, n) || !read_method(args, nargs, 3, method))
         return nullptr;
     for (Py_ssize_t k = 0; k < xy.count(); ++k)  // outside the safe domain: the caller goes exact
         if (!shewchuk::in_safe_domain(xy.doubles()[k]))
             return failure_tuple(eec::CoreFailure{eec::OUT_OF_DOMAIN, {k / 2}, "outside the safe domain"});
     eec::FloatPoints pts(xy.doubles(), n);
     return run_triangles(true, [&](std::vector<eec::Triangle>& out) {
-        eec::BoundaryLoops loops = eec::build_boundary(pts, rings.input);
-        out = eec::triangulate_loops(pts, loops.points, loops.offsets);
+        out = triangulate_by(pts, eec::build_boundary(pts, rings.input), method);
     });
 }
 
-// triangulate_exact(approx, ranks, ring_starts, is_outer, area_signs, orient_cb, incircle_cb)
+// triangulate_exact(approx, ranks, ring_starts, is_outer, area_signs, orient_cb, incircle_cb
+//                   [, method])
 PyObject* triangulate_exact(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
-    if (nargs != 7) {
+    if (nargs != 7 && nargs != 8) {
         PyErr_SetString(PyExc_TypeError,
-                        "triangulate_exact(approx, ranks, ring_starts, is_outer, area_signs, orient, incircle)");
+                        "triangulate_exact(approx, ranks, ring_starts, is_outer, area_signs, orient, incircle[, method])");
         return nullptr;
     }
     Buffer ab, rb;
     Index n;
     Rings rings;
-    if (!read_exact(args[0], args[1], ab, rb, n) || !rings.read(args[2], args[3], args[4], n))
+    int method;
+    if (!read_exact(args[0], args[1], ab, rb, n) || !rings.read(args[2], args[3], args[4], n) ||
+        !read_method(args, nargs, 7, method))
         return nullptr;
     PythonOracle oracle(args[5], args[6]);
     eec::ExactPoints pts(ab.doubles(), rb.int64s(), n, &oracle);
     return run_triangles(false, [&](std::vector<eec::Triangle>& out) {
-        eec::BoundaryLoops loops = eec::build_boundary(pts, rings.input);
-        out = eec::triangulate_loops(pts, loops.points, loops.offsets);
+        out = triangulate_by(pts, eec::build_boundary(pts, rings.input), method);
     });
 }
 
@@ -513,7 +539,7 @@ PyObject* boundary_exact(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
 // (outside the safe domain, not well formed, anything the caller must look at polygon by
 // polygon), in which case the caller runs `triangulate` on it for the exact result or error.
 bool triangulate_one(const double* xy, std::int64_t n, const std::int64_t* ring_starts,
-                     Index ring_count, std::vector<eec::Triangle>& out) {
+                     Index ring_count, int method, std::vector<eec::Triangle>& out) {
     for (std::int64_t k = 0; k < 2 * n; ++k)
         if (!shewchuk::in_safe_domain(xy[k])) return false;
     std::vector<std::uint8_t> outer(static_cast<size_t>(ring_count), 0);
@@ -521,8 +547,7 @@ bool triangulate_one(const double* xy, std::int64_t n, const std::int64_t* ring_
     eec::RingInput in{ring_starts, ring_count, outer.data(), nullptr};
     eec::FloatPoints pts(xy, static_cast<Index>(n));
     try {
-        eec::BoundaryLoops loops = eec::build_boundary(pts, in);
-        out = eec::triangulate_loops(pts, loops.points, loops.offsets);
+        out = triangulate_by(pts, eec::build_boundary(pts, in), method);
     } catch (const eec::CoreFailure&) {
         out.clear();
         return false;
@@ -534,14 +559,15 @@ bool triangulate_one(const double* xy, std::int64_t n, const std::int64_t* ring_
 //   -> (triangles, triangle_offsets, status): int64 triples local to each polygon's vertex block,
 //      int64 (P + 1), int8 (P) with 0 = triangulated, 1 = not handled natively.
 PyObject* triangulate_many_f64(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
-    if (nargs != 4) {
+    if (nargs != 4 && nargs != 5) {
         PyErr_SetString(PyExc_TypeError,
-                        "triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads)");
+                        "triangulate_many_f64(coords, ring_offsets, polygon_offsets, threads[, method])");
         return nullptr;
     }
     Buffer xy, rb, pb;
+    int method;
     if (!xy.read(args[0], 'd', "coords") || !rb.read(args[1], 'q', "ring_offsets") ||
-        !pb.read(args[2], 'q', "polygon_offsets"))
+        !pb.read(args[2], 'q', "polygon_offsets") || !read_method(args, nargs, 4, method))
         return nullptr;
     long threads = PyLong_AsLong(args[3]);
     if (threads == -1 && PyErr_Occurred()) return nullptr;
@@ -591,7 +617,7 @@ PyObject* triangulate_many_f64(PyObject*, PyObject* const* args, Py_ssize_t narg
                     for (std::int64_t r = po[p]; r <= po[p + 1]; ++r) starts.push_back(ro[r] - base);
                     bool ok = triangulate_one(xy.doubles() + 2 * base, ro[po[p + 1]] - base,
                                               starts.data(),
-                                              static_cast<Index>(po[p + 1] - po[p]),
+                                              static_cast<Index>(po[p + 1] - po[p]), method,
                                               results[static_cast<size_t>(p)]);
                     status[static_cast<size_t>(p)] = ok ? 0 : 1;
                 } catch (const std::bad_alloc&) {
