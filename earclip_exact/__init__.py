@@ -8,8 +8,8 @@ level holds the public surface (``api``, ``result``, ``errors``).
 import importlib
 
 _EXPORTS = {
-    "triangulate": "api", "triangulate_rings": "api", "earcut": "api",
-    "triangulate_float64": "api", "Triangulation": "result", "refine": "mesh.refinement",
+    "triangulate": "api", "triangulate_rings": "api", "earcut": "earcut_compat",
+    "triangulate_float64": "earcut_compat", "Triangulation": "result", "refine": "mesh.refinement",
     "validate": "validator", "is_valid_triangulation": "validator",
     "check_triangulation": "validator", "ValidationReport": "validator",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",

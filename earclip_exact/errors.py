@@ -20,6 +20,14 @@ class InputError(EarclipError, ValueError):
         super().__init__(f"{where}: {message}" if where else message)
 
 
+class InputShapeError(InputError, TypeError):
+    """An argument of the wrong shape or kind where a drop-in's original raises TypeError.
+
+    mapbox_earcut refuses vertices that are not an (n, 2) array with a TypeError; code written for
+    it keeps working, and code that catches InputError (a ValueError) does too.
+    """
+
+
 class InvalidPolygonError(EarclipError, ValueError):
     """The rings are readable but do not define a region under the strict rule (w in {0, 1}).
 
