@@ -28,6 +28,10 @@ class InputShapeError(InputError, TypeError):
     """
 
 
+class OptionalDependencyError(EarclipError, ImportError):
+    """A feature needs an optional package that is not installed; the message says what to install."""
+
+
 class InvalidPolygonError(EarclipError, ValueError):
     """The rings are readable but do not define a region under the strict rule (w in {0, 1}).
 

@@ -4,7 +4,7 @@ import time
 
 from ..errors import InputError
 from ..api import FILL_RULES
-from ..io.formats import polygon_from_json, read_json, write_json
+from ..io.formats import polygon_from_json, read_json
 
 
 def add_parser(subparsers):
@@ -13,7 +13,9 @@ def add_parser(subparsers):
         description="Triangulate a polygon exactly. Writes {'vertices': [[x, y], ...], "
                     "'triangles': [[i, j, k], ...]}; exit 1 if the polygon is rejected.")
     p.add_argument("input", help="rings JSON (list of rings of [x, y]) or GeoJSON; '-' for stdin")
-    p.add_argument("-o", "--output", default="-", help="where to write the triangles (default stdout)")
+    p.add_argument("-o", "--output", default="-",
+                   help="where to write the triangles (default stdout, JSON); the suffix picks the "
+                        "format: .json .geojson .wkt .npz .obj .ply .stl .off .vtk .node/.ele/.poly")
     p.add_argument("--svg", help="also draw the result to this SVG file")
     p.add_argument("--fill-rule", choices=FILL_RULES,
                    help="take the rings as given and fill by this rule (crossings allowed)")
@@ -26,15 +28,14 @@ def add_parser(subparsers):
 
 def triangulation_document(result):
     """The JSON form of a Triangulation: float vertices, index triples, exact new vertices."""
-    document = {"vertices": result.vertices.tolist(), "triangles": result.triangles.tolist()}
-    if len(result.vertices) > result.n_input:
-        document["exact_new_vertices"] = [
-            [str(x), str(y)] for x, y in result.exact_vertices[result.n_input:]]
-    return document
+    from ..io.meshes import json_document
+    return json_document(result)
 
 
 def run(args):
     from ..api import triangulate
+    from ..io.meshes import mesh_writer
+    write = mesh_writer(args.output)  # an unknown suffix fails before any work
     polygon = polygon_from_json(read_json(args.input))
     started = time.perf_counter()
     print(f"triangulating {_vertex_count(polygon)} vertices ...", file=sys.stderr, flush=True)
@@ -48,7 +49,7 @@ def run(args):
     elif args.refine:
         from ..mesh.refinement import refine
         result = refine(result)
-    write_json(args.output, triangulation_document(result))
+    write(result)
     if args.svg:
         write_svg(args.svg, polygon, result)
     print(f"{len(result.triangles)} triangles over {len(result.vertices)} vertices "
