@@ -20,7 +20,7 @@ from earclip_exact import earcut, triangulate_float64
 from earclip_exact.earcut_compat import (deviation, flatten, triangulate_float32, triangulate_int32,
                                          triangulate_int64)
 from earclip_exact.errors import InputError, InputShapeError, InvalidPolygonError
-from earclip_exact.validate import validate
+from earclip_exact.validator import validate
 from oracle import signed_area2
 
 DATA = Path(__file__).parent / "data" / "earcut"
