@@ -6,6 +6,7 @@ ARCHITECTURE.md): ``triangulator``, ``mesh``, ``validator``, ``io``, ``cli``, ``
 level holds the public surface (``api``, ``result``, ``errors``).
 """
 import importlib
+from typing import TYPE_CHECKING, Any
 
 _EXPORTS = {
     "triangulate": "api", "triangulate_rings": "api", "earcut": "earcut_compat",
@@ -19,10 +20,23 @@ _EXPORTS = {
 }
 
 __all__ = sorted(_EXPORTS)
-__version__ = "0.1.0"
+
+if TYPE_CHECKING:  # what type checkers see (re-exported "as" themselves); at run time, lazy
+    from .api import triangulate as triangulate, triangulate_rings as triangulate_rings
+    from .earcut_compat import earcut as earcut, triangulate_float64 as triangulate_float64
+    from .errors import EarclipError as EarclipError, InputError as InputError
+    from .errors import InvalidPolygonError as InvalidPolygonError
+    from .errors import TriangulationDefectError as TriangulationDefectError
+    from .mesh.quality import quality_report as quality_report
+    from .mesh.refinement import insert_points as insert_points, refine as refine
+    from .result import Triangulation as Triangulation
+    from .triangulator.fillrule import RoundingReport as RoundingReport, check_rounded as check_rounded
+    from .validator import ValidationReport as ValidationReport, validate as validate
+    from .validator import check_triangulation as check_triangulation
+    from .validator import is_valid_triangulation as is_valid_triangulation
 
 
-def __getattr__(name):
+def __getattr__(name: str) -> Any:
     module = _EXPORTS.get(name)
     if module is None:
         raise AttributeError(f"module 'earclip_exact' has no attribute {name!r}")
@@ -31,5 +45,5 @@ def __getattr__(name):
     return value
 
 
-def __dir__():
+def __dir__() -> list[str]:
     return __all__

@@ -1,4 +1,9 @@
 """The public API: triangulate and triangulate_rings (earcut's flat forms are in earcut_compat)."""
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
 import numpy as np
 from predicates import to_float
 
@@ -8,11 +13,13 @@ from .errors import InputError
 from .triangulator.inputs import read_polygon
 from .result import Triangulation
 from .triangulator.core import triangulate_loops
+from .types import Coordinate, FillRule, PolygonLike
 
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 
-def triangulate(rings, *, fill_rule=None, refine=False, points=None):
+def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine: bool = False,
+                points: Iterable[tuple[Coordinate, Coordinate]] | None = None) -> Triangulation:
     """Triangulate a polygon with holes exactly.
 
     Parameters
@@ -74,17 +81,19 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
     else:
         from .triangulator.fillrule import build_fill_boundary
         result = _finish(polygon, build_fill_boundary(polygon, fill_rule))
-    points = None if points is None else list(points)
-    if points:
+    extra = None if points is None else list(points)
+    if extra:
         from .mesh.refinement import insert_points
-        return insert_points(result, points)  # inserting ends with a full pass of flips
+        inserted: Triangulation = insert_points(result, extra)  # ends with a full pass of flips
+        return inserted
     if refine:
         from .mesh.refinement import refine as refine_triangulation
         result = refine_triangulation(result)
     return result
 
 
-def triangulate_rings(rings, fill_rule="nonzero", *, refine=False):
+def triangulate_rings(rings: PolygonLike, fill_rule: FillRule = "nonzero", *,
+                      refine: bool = False) -> Triangulation:
     """Triangulate a set of rings with no outer/hole roles, under a fill rule.
 
     Rings may come in any order and orientation and may cross each other or themselves (font
@@ -103,14 +112,14 @@ def triangulate_rings(rings, fill_rule="nonzero", *, refine=False):
     return triangulate(rings, fill_rule=fill_rule, refine=refine)
 
 
-def _check_options(fill_rule, refine):
+def _check_options(fill_rule: object, refine: object) -> None:
     if fill_rule is not None and fill_rule not in FILL_RULES:
         raise InputError(f"unknown fill_rule {fill_rule!r}; expected None or one of {FILL_RULES}")
     if refine is not False and refine is not True:
         raise InputError(f"refine must be True or False, got {refine!r}")
 
 
-def _triangulate_strict(polygon):
+def _triangulate_strict(polygon: Any) -> Triangulation:
     """The strict rule: one call of the compiled pipeline; on a failure, the error with its
     witness, or (three edges crossing at one point) the exact arrangement's boundary."""
     raw = core.triangulate_strict(polygon, ring_area_sign)
@@ -119,14 +128,14 @@ def _triangulate_strict(polygon):
     return _finish(polygon, boundary_after_failure(polygon, raw))
 
 
-def _finish(polygon, boundary):
+def _finish(polygon: Any, boundary: Any) -> Triangulation:
     triangles = triangulate_loops(boundary.points, boundary.loops)
     rep = np.asarray(boundary.representative, dtype=np.int64)
     array = rep[triangles].reshape(-1, 3)
     return _result(polygon, array, boundary.new_points)
 
 
-def _result(polygon, triangles, new_points=()):
+def _result(polygon: Any, triangles: Any, new_points: Any = ()) -> Triangulation:
     """The Triangulation over the input vertices (then any new points) of `polygon`."""
     xy = polygon.exact_float_xy()
     n = len(polygon.ring_starts) and polygon.ring_starts[-1]

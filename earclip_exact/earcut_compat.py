@@ -177,7 +177,8 @@ def earcut(vertices: Sequence[Any] | npt.ArrayLike, holes: Sequence[int] | npt.A
     """
     rings = _flat_rings(vertices, holes, dim)
     rings = _project_planar(rings) if dim >= 3 else rings
-    return _triangulate_with_steiner(rings, steiner_holes=True).tolist()
+    indices: list[int] = _triangulate_with_steiner(rings, steiner_holes=True).tolist()
+    return indices
 
 
 def _triangulate_with_steiner(rings: list[list[Any]], steiner_holes: bool) -> npt.NDArray[np.int64]:

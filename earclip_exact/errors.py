@@ -1,4 +1,10 @@
 """The error types of earclip_exact: one base class, narrow subclasses carrying structured data."""
+from __future__ import annotations
+
+from collections.abc import Iterable
+from fractions import Fraction
+from typing import Any
+
 from predicates import to_float
 
 
@@ -15,7 +21,9 @@ class InputError(EarclipError, ValueError):
         What part of the input is wrong, e.g. ``"ring 1, vertex 3"``.
     """
 
-    def __init__(self, message, where=None):
+    where: str | None
+
+    def __init__(self, message: str, where: str | None = None) -> None:
         self.where = where
         super().__init__(f"{where}: {message}" if where else message)
 
@@ -49,7 +57,14 @@ class InvalidPolygonError(EarclipError, ValueError):
         A short statement of the cause ("edges cross", "hole outside the outer ring", ...).
     """
 
-    def __init__(self, reason, witness, winding, rings=(), edges=()):
+    reason: str
+    witness: tuple[Fraction, Fraction]
+    winding: int
+    rings: tuple[int, ...]
+    edges: tuple[tuple[int, int], ...]
+
+    def __init__(self, reason: str, witness: tuple[Fraction, Fraction], winding: int,
+                 rings: Iterable[int] = (), edges: Iterable[tuple[int, int]] = ()) -> None:
         self.reason = reason
         self.witness = witness
         self.winding = winding
@@ -72,7 +87,9 @@ class TriangulationDefectError(EarclipError, ValueError):
         The defect found (a ``validate.Defect``).
     """
 
-    def __init__(self, defect):
+    defect: Any
+
+    def __init__(self, defect: Any) -> None:
         self.defect = defect
         super().__init__(str(defect))
 
