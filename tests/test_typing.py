@@ -12,6 +12,7 @@ import usage  # noqa: E402
 def test_usage_examples_run(tmp_path):
     assert usage.use_triangulate() > 0
     assert usage.use_earcut() >= 3
+    assert usage.use_validate_and_refine()
     assert int(usage.use_errors().split()[-1]) not in (0, 1)  # a bow tie: the strict rule refuses it
     written = usage.use_meshes(str(tmp_path))
     assert [Path(p).name for p in written] == ["square.npz", "square.wkt"]

@@ -5,13 +5,20 @@ The aspect ratio of a triangle is its longest edge divided by its shortest altit
 Everything here is computed in float64 from ``Triangulation.vertices``; it reports, it never
 decides geometry.
 """
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from ..result import Triangulation
 
 BIN_DEGREES = 10
 N_BINS = 180 // BIN_DEGREES
 
 
-def quality_report(triangulation):
+def quality_report(triangulation: Triangulation) -> dict[str, Any]:
     """Minimum and maximum angle, angle histogram, aspect ratios and total edge length.
 
     Parameters

@@ -58,7 +58,11 @@ The flips run in the compiled core (``triangulator/csrc/refine.hpp``, through
 the GIL-free float path, anything else (big integers, Fractions, crossing points) the exact path
 with callbacks to ``predicates``. Both are one implementation, so their results are identical.
 """
+from __future__ import annotations
+
+from collections.abc import Iterable
 from fractions import Fraction
+from typing import Any
 import numbers
 import sys
 
@@ -74,7 +78,7 @@ ZERO = Sign.ZERO
 NEGATIVE = Sign.NEGATIVE
 
 
-def refine(triangulation):
+def refine(triangulation: Triangulation) -> Triangulation:
     """Flip interior edges until the triangulation is constrained Delaunay (canonical on ties).
 
     Parameters
@@ -110,7 +114,8 @@ def refine(triangulation):
                          list(points), triangulation.n_input)
 
 
-def insert_points(triangulation, points):
+def insert_points(triangulation: Triangulation,
+                  points: Iterable[tuple[Any, Any]]) -> Triangulation:
     """Insert points strictly inside the region as new vertices, then flip to the canonical CDT.
 
     Each point is located exactly in the current triangles: strictly inside one, it splits it into

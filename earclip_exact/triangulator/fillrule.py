@@ -30,7 +30,10 @@ slightly, bend an input edge at a crossing point (the rounded point is in genera
 line), and change the area by a few ulps. ``check_rounded`` decides exactly whether the rounded
 mesh is still valid.
 """
+from __future__ import annotations
+
 import functools
+from typing import TYPE_CHECKING
 import math
 from fractions import Fraction
 
@@ -41,6 +44,9 @@ from .planar import Boundary, cancel_pieces, trace_loops
 from .witness import winding_left_of
 from ..errors import InputError
 from .spatial import Grid
+
+if TYPE_CHECKING:
+    from ..result import Triangulation
 
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
@@ -396,7 +402,7 @@ def _on_open_edge(v, a, b):
         min(a[0], b[0]) <= v[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= v[1] <= max(a[1], b[1]))
 
 
-def check_rounded(triangulation):
+def check_rounded(triangulation: Triangulation) -> RoundingReport:
     """Decide exactly whether the triangulation is still a valid mesh on its float64 vertices.
 
     Only triangles with a moved vertex (a new vertex whose float64 rounding is not exact) can

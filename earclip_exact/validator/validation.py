@@ -55,8 +55,11 @@ exact rational arithmetic. When the triangulation is not valid, each nonzero int
 classified by the exact value of cov - w just beside it (a symbolically perturbed point): below 0
 is a ``gap`` (region not covered), above 0 an ``excess`` (covered twice, or outside the region).
 """
+from __future__ import annotations
+
 from dataclasses import dataclass, field
 from fractions import Fraction
+from typing import Any
 
 import numpy as np
 
@@ -256,7 +259,8 @@ def format_points(points):
     return " -> ".join(parts)
 
 
-def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=None):
+def validate(rings: Any, triangles: Any, vertices: Any = None, *, allow_steiner: bool = True,
+             fill_rule: str | None = None) -> ValidationReport:
     """Decide exactly whether the triangles tile the region of the rings, and report every defect.
 
     Parameters
@@ -482,7 +486,8 @@ class Validation:
         return sorted(int(p.first_row[v]) for v in on_region_boundary(p, unused, self.boundary))
 
 
-def is_valid_triangulation(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=None):
+def is_valid_triangulation(rings: Any, triangles: Any, vertices: Any = None, *, allow_steiner: bool = True,
+                           fill_rule: str | None = None) -> bool:
     """True when the triangles tile the region of the rings exactly.
 
     Examples
@@ -495,7 +500,8 @@ def is_valid_triangulation(rings, triangles, vertices=None, *, allow_steiner=Tru
     return validate(rings, triangles, vertices, allow_steiner=allow_steiner, fill_rule=fill_rule).valid
 
 
-def check_triangulation(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=None):
+def check_triangulation(rings: Any, triangles: Any, vertices: Any = None, *, allow_steiner: bool = True,
+                        fill_rule: str | None = None) -> ValidationReport:
     """Raise TriangulationDefectError on the first defect; return the report when valid.
 
     Examples

@@ -10,7 +10,8 @@ import numpy.typing as npt
 
 import earclip_exact
 from earclip_exact import InputError, InvalidPolygonError, Triangulation, earcut, triangulate
-from earclip_exact import triangulate_float64, triangulate_rings
+from earclip_exact import (ValidationReport, check_rounded, check_triangulation, is_valid_triangulation,
+                           quality_report, refine, triangulate_float64, triangulate_rings, validate)
 from earclip_exact.earcut_compat import Flattened, deviation, flatten, triangulate_int32
 from earclip_exact.io.meshes import geojson_document, write_mesh
 from earclip_exact.trimesh import triangulate_polygon
@@ -31,6 +32,17 @@ def use_triangulate() -> int:
     geo: dict[str, Any] = t.__geo_interface__
     assert len(vertices) == len(exact) and triangles.shape[1] == 3 and len(geo["coordinates"]) == len(t)
     return len(flat) + len(union) + len(with_point) + earclip_exact.triangulate([np.eye(3)[:, :2]]).n_input
+
+
+def use_validate_and_refine() -> bool:
+    t = triangulate(SQUARE)
+    report: ValidationReport = validate(SQUARE, t.triangles)
+    ok: bool = is_valid_triangulation(SQUARE, t.triangles, allow_steiner=False)
+    checked: ValidationReport = check_triangulation(SQUARE, t.triangles, t.vertices)
+    refined: Triangulation = refine(t)
+    figures: dict[str, Any] = quality_report(refined)
+    rounded = check_rounded(triangulate_rings(SQUARE, "evenodd"))
+    return bool(report.valid) and ok and bool(checked.valid) and figures["triangles"] == 7 and bool(rounded.valid)
 
 
 def use_earcut() -> float:
