@@ -6,8 +6,8 @@ What is the same: the arguments, the return types (a flat list of ints; a flat u
 count, and earcut's rule that a hole of one vertex (or of two equal vertices, which earcut's ring
 reader merges) is a Steiner point: a vertex the triangles must use, at its own index.
 What differs, on purpose: the triangles tile the polygon exactly (``deviation`` is 0); input that
-earcut would triangulate wrongly (crossing edges, a Steiner point outside the polygon or on its
-boundary, NaN) raises a typed error (``InvalidPolygonError`` or ``InputError``, both ValueErrors)
+earcut would triangulate wrongly or leave out (crossing edges, a Steiner point outside the polygon
+or equal to a vertex, NaN) raises a typed error (``InvalidPolygonError`` or ``InputError``, both ValueErrors)
 instead; lists are accepted where mapbox_earcut wants arrays; a shape mapbox_earcut refuses with
 a TypeError raises ``InputShapeError``, a TypeError and an ``InputError``.
 
@@ -18,10 +18,11 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from fractions import Fraction
-from typing import Any, TypedDict
+from typing import Any, NamedTuple, TypedDict
 
 import numpy as np
 import numpy.typing as npt
+from predicates import PredicateInputError, SegmentLocation, locate_point_segment, to_float
 
 from .api import triangulate
 from .errors import InputError, InputShapeError
@@ -143,9 +144,11 @@ def earcut(vertices: Sequence[Any] | npt.ArrayLike, holes: Sequence[int] | npt.A
         Flat coordinates ``[x0, y0, x1, y1, ...]`` (``dim`` numbers a vertex).
     holes : sequence of int, optional
         Index (in vertices, not coordinates) where each hole starts. A hole of one vertex (or of
-        two equal ones) is a Steiner point, as in earcut: it must lie strictly inside the polygon,
-        and the triangles use it at its own index (they are then the constrained Delaunay
-        triangulation with the Steiner points, see ``triangulate(points=...)``).
+        two equal ones) is a Steiner point, as in earcut, and the triangles use it at its own
+        index: strictly inside the polygon, it is inserted by ``triangulate(points=...)`` (the
+        triangles are then the constrained Delaunay triangulation with it); inside an edge of a
+        ring, it becomes a vertex of that ring. Outside the polygon or equal to a vertex (where
+        earcut leaves it unused), InputError.
     dim : int
         Coordinates per vertex. With 2, the (x, y) plane. With 3 or more, the polygon is taken
         as planar in 3-D and projected exactly by dropping the coordinate of the largest
@@ -182,28 +185,65 @@ def earcut(vertices: Sequence[Any] | npt.ArrayLike, holes: Sequence[int] | npt.A
 
 
 def _triangulate_with_steiner(rings: list[list[Any]], steiner_holes: bool) -> npt.NDArray[np.int64]:
-    """Flat triangle indices into the concatenated rings; holes of one point are Steiner points."""
+    """Flat triangle indices into the concatenated rings; holes of one point are Steiner points.
+
+    A Steiner point strictly inside the polygon is inserted by ``triangulate(points=...)``; one on
+    the interior of a ring's edge becomes a vertex of that ring there (earcut bridges it into the
+    boundary, and the triangles use it). Either way the triangles use it at its own index.
+    """
     kept: list[list[Any]] = []
-    rows: list[int] = []  # the input index of each vertex handed to triangulate, in its order
-    steiner: list[tuple[Any, Any]] = []
-    steiner_rows: list[int] = []
-    steiner_where: list[str] = []
+    kept_rows: list[list[int]] = []  # the input index of each vertex of each kept ring
+    steiner: list[_Steiner] = []
     start = 0
     for k, ring in enumerate(rings):
         if steiner_holes and k > 0 and _is_single_point(ring):
-            steiner.append((ring[0][0], ring[0][1]))
-            steiner_rows.append(start)
-            steiner_where.append(f"hole {k - 1} (vertex {start}), a Steiner point")
+            where = f"hole {k - 1} (vertex {start}), a Steiner point"
+            steiner.append(_Steiner((ring[0][0], ring[0][1]), start, where))
         else:
-            kept.append(ring)
-            rows.extend(range(start, start + len(ring)))
+            kept.append(list(ring))
+            kept_rows.append(list(range(start, start + len(ring))))
         start += len(ring)
+    inside = [point for point in steiner if not _put_on_edge(point, kept, kept_rows)]
     try:
-        result = triangulate(kept, points=steiner or None)
+        result = triangulate(kept, points=[point.xy for point in inside] or None)
     except InputError as error:
-        raise _renamed(error, steiner_where) from None
-    index = np.array(rows + steiner_rows, dtype=np.int64)
+        raise _renamed(error, [point.where for point in inside]) from None
+    rows = [row for ring_rows in kept_rows for row in ring_rows] + [point.row for point in inside]
+    index = np.array(rows, dtype=np.int64)
     return index[result.triangles.reshape(-1)]
+
+
+class _Steiner(NamedTuple):
+    xy: tuple[Any, Any]
+    row: int  # its index in the input
+    where: str  # how errors name it
+
+
+def _put_on_edge(point: _Steiner, rings: list[list[Any]], rows: list[list[int]]) -> bool:
+    """Insert the point into the first ring edge whose interior holds it (exactly); False if none.
+
+    Candidates are the edges whose float bounding box holds the point's float approximation
+    (rounding is monotone, so no edge that holds it exactly is missed); ``locate_point_segment``
+    decides. Coordinates that are not numbers are left for ``triangulate`` to report.
+    """
+    try:
+        px, py = to_float(point.xy[0]), to_float(point.xy[1])
+        for k, ring in enumerate(rings):
+            if len(ring) < 2:
+                continue
+            xy = np.array([(to_float(p[0]), to_float(p[1])) for p in ring], dtype=np.float64)
+            nxt = np.roll(xy, -1, axis=0)
+            lo, hi = np.minimum(xy, nxt), np.maximum(xy, nxt)
+            near = np.flatnonzero((lo[:, 0] <= px) & (px <= hi[:, 0]) & (lo[:, 1] <= py) & (py <= hi[:, 1]))
+            for j in near.tolist():
+                a, b = ring[j], ring[(j + 1) % len(ring)]
+                if locate_point_segment(point.xy, (a[0], a[1]), (b[0], b[1])) is SegmentLocation.INTERIOR:
+                    rings[k].insert(j + 1, point.xy)
+                    rows[k].insert(j + 1, point.row)
+                    return True
+    except (TypeError, ValueError, OverflowError, PredicateInputError):
+        return False
+    return False
 
 
 def _is_single_point(ring: list[Any]) -> bool:

@@ -124,10 +124,32 @@ def test_one_vertex_hole_is_a_steiner_point_at_its_index():
     indices = earcut(flat, holes=[4, 5])
     assert set(indices) == set(range(8))
     assert exact_deviation(flat, [4, 5], 2, indices) == 0  # the hole 5, 6, 7 is cut out exactly
-    with pytest.raises(InputError, match="hole 0 .vertex 4., a Steiner point.*boundary"):
-        earcut([0, 0, 4, 0, 4, 4, 0, 4, 2, 0], holes=[4])
     with pytest.raises(InputError, match="hole 0 .vertex 4., a Steiner point.*outside"):
-        earcut([0, 0, 4, 0, 4, 4, 0, 4, 9, 9], holes=[4])
+        earcut([0, 0, 4, 0, 4, 4, 0, 4, 9, 9], holes=[4])  # earcut leaves it unused
+    with pytest.raises(InputError, match="hole 0 .vertex 4., a Steiner point.*vertex"):
+        earcut([0, 0, 4, 0, 4, 4, 0, 4, 4, 4], holes=[4])  # equal to vertex 2
+
+
+def test_steiner_point_on_an_edge_becomes_a_vertex_of_that_ring():
+    # on the outer ring's bottom edge, as mapbox_earcut does it: three triangles fanning from it
+    flat = [0, 0, 4, 0, 4, 4, 0, 4, 2, 0]
+    indices = earcut(flat, holes=[4])
+    assert 4 in indices and len(indices) == 9 and exact_deviation(flat, [4], 2, indices) == 0
+    points = [(0, 0), (4, 0), (4, 4), (0, 4), (2, 0)]  # the validator sees (2, 0) as a ring vertex
+    rings = [[points[0], points[4], points[1], points[2], points[3]]]
+    report = validate(rings, np.array(indices).reshape(-1, 3), points, allow_steiner=False)
+    assert report.valid and report.conforming
+    # on a hole's edges, one of them a float: x == y puts it exactly on the hole's diagonal
+    x = 3 + 1 / 3
+    flat = [0, 0, 9, 0, 9, 9, 0, 9, 3, 3, 6, 3, 6, 6, 4.5, 3, x, x]
+    indices = earcut(flat, holes=[4, 7, 8])
+    assert {7, 8} <= set(indices) and exact_deviation(flat, [4, 7, 8], 2, indices) == 0
+    points = [(flat[i], flat[i + 1]) for i in range(0, len(flat), 2)]
+    rings = [points[:4], [points[4], points[7], points[5], points[6], points[8]]]
+    report = validate(rings, np.array(indices).reshape(-1, 3), points, allow_steiner=False)
+    assert report.valid and report.conforming
+    vertices, _ = mapbox_form([points[:4], points[4:7], [points[7]], [points[8]]])
+    assert triangulate_float64(vertices, [4, 7, 8, 9]).tolist() == indices
 
 
 def test_flatten_as_earcut():
