@@ -112,7 +112,8 @@ class InternalError(AssertionError):
         The loops of point ids handed to that stage.
     """
 
-    def __init__(self, message, stage="core", where=(), points=None, loops=None):
+    def __init__(self, message: str, stage: str = "core", where: Iterable[int] = (),
+                 points: list[Any] | None = None, loops: list[list[int]] | None = None) -> None:
         self.stage = stage
         self.where = tuple(where)
         self.points = points
