@@ -200,7 +200,7 @@ def _triangulate_with_steiner(rings: list[list[Any]], steiner_holes: bool) -> np
             where = f"hole {k - 1} (vertex {start}), a Steiner point"
             steiner.append(_Steiner((ring[0][0], ring[0][1]), start, where))
         else:
-            kept.append(list(ring))
+            kept.append(ring)
             kept_rows.append(list(range(start, start + len(ring))))
         start += len(ring)
     inside = [point for point in steiner if not _put_on_edge(point, kept, kept_rows)]
@@ -238,6 +238,7 @@ def _put_on_edge(point: _Steiner, rings: list[list[Any]], rows: list[list[int]])
             for j in near.tolist():
                 a, b = ring[j], ring[(j + 1) % len(ring)]
                 if locate_point_segment(point.xy, (a[0], a[1]), (b[0], b[1])) is SegmentLocation.INTERIOR:
+                    rings[k] = [tuple(p) for p in ring]  # an array ring becomes a list to grow
                     rings[k].insert(j + 1, point.xy)
                     rows[k].insert(j + 1, point.row)
                     return True
@@ -395,7 +396,10 @@ def _triangulate_typed(vertices: npt.ArrayLike, ring_end_indices: npt.ArrayLike,
     array = _vertex_array(vertices, dtype)
     ends = _ring_ends(ring_end_indices, len(array))
     starts = [0] + ends[:-1]
-    points: list[Any] = array.tolist()  # Python ints (exact beyond 2**53) or floats (exact)
+    if array.dtype.kind == "f" or (array.min(initial=0) >= -2 ** 53 and array.max(initial=0) <= 2 ** 53):
+        points: Any = array.astype(np.float64)  # exactly: the fast path of triangulate
+    else:
+        points = array.tolist()  # Python ints, exact beyond 2**53
     rings = [points[a:b] for a, b in zip(starts, ends)]
     return _triangulate_with_steiner(rings, steiner_holes=True).astype(np.uint32)
 

@@ -213,6 +213,9 @@ def test_shapes_dtypes_and_outputs_as_mapbox_earcut():
         triangulate_int32([[0, 0], [0.5, 0], [0, 1]], [3])
     with pytest.raises(InputError, match="vertex 1"):  # and wraps this one
         triangulate_int32(np.array([[0, 0], [2 ** 40, 0], [0, 1]]), [3])
+    lowest = np.iinfo(np.int64).min  # -2^63, a float64, but its neighbours below 2^53 are not
+    flat = triangulate_int64(np.array([[lowest, 0], [lowest + 1, 2], [lowest + 2, 2]], dtype=np.int64), [3])
+    assert len(flat) == 3  # rounded to float64, the three x would be equal: zero area
     big = 2 ** 62 + 1  # not a float64: read exactly
     out = triangulate_int64(np.array([[0, 0], [big, 0], [big, big], [0, big]], dtype=np.int64), [4])
     assert len(out) == 6
