@@ -112,7 +112,7 @@ def _check_triangle_args(triangle_args: str | None) -> None:
                          f"engine='triangle' for Triangle's own meshing")
 
 
-def _polygons_of(polygon: Any) -> list[list[list[Any]]]:
+def _polygons_of(polygon: Any) -> list[list[Any]]:
     """The polygons of a geometry, each a list of rings without their closing point."""
     if polygon is None:
         return []
@@ -131,8 +131,17 @@ def _polygons_of(polygon: Any) -> list[list[list[Any]]]:
             if rings and len(rings[0])]
 
 
-def _open(ring: Any) -> list[Any]:
-    """The ring without a closing point that repeats its first."""
+def _open(ring: Any) -> Any:
+    """The ring without a closing point that repeats its first, (x, y) only.
+
+    Numeric coordinates (shapely's floats) stay one array, the triangulator's fast path; others
+    (Fractions from a mapping) stay the exact numbers they are.
+    """
+    array = np.asarray(ring)
+    if array.dtype.kind in "fiu" and array.ndim == 2 and array.shape[1] >= 2:
+        if len(array) > 1 and (array[0] == array[-1]).all():
+            array = array[:-1]
+        return array[:, :2]
     points = [tuple(p) for p in ring]
     if len(points) > 1 and points[0] == points[-1]:
         points.pop()

@@ -184,6 +184,12 @@ def test_options_and_errors():
         engine.triangulate_polygon(shapely.LineString([(0, 0), (1, 1)]))
     # keywords meant for trimesh.Trimesh (extrude_polygon passes them on to both) are ignored
     assert len(engine.triangulate_polygon(square, process=False, validate=True)[1]) == 2
+    with_z = Polygon([(0, 0, 5), (2, 0, 5), (2, 2, 5), (0, 2, 5)])  # z is dropped, as trimesh's 2-D
+    vertices, faces = engine.triangulate_polygon(with_z)
+    assert vertices.shape == (4, 2) and len(faces) == 2
+    exact = {"type": "Polygon", "coordinates": [[[0, 0], [Fraction(1, 3), 0], [1, 1], [0, 0]]]}
+    vertices, faces = engine.triangulate_polygon(exact)  # Fractions are read exactly, then rounded
+    assert vertices[1, 0] == 1 / 3 and len(faces) == 1
     nan = {"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [float("nan"), 1]]]}
     with pytest.raises(InputError):
         engine.triangulate_polygon(nan)
