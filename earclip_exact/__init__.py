@@ -22,18 +22,25 @@ _EXPORTS = {
 __all__ = sorted(_EXPORTS)
 
 if TYPE_CHECKING:  # what type checkers see (re-exported "as" themselves); at run time, lazy
-    from .api import triangulate as triangulate, triangulate_rings as triangulate_rings
-    from .earcut_compat import earcut as earcut, triangulate_float64 as triangulate_float64
-    from .errors import EarclipError as EarclipError, InputError as InputError
-    from .errors import InvalidPolygonError as InvalidPolygonError
-    from .errors import TriangulationDefectError as TriangulationDefectError
-    from .mesh.quality import quality_report as quality_report
-    from .mesh.refinement import insert_points as insert_points, refine as refine
-    from .result import Triangulation as Triangulation
-    from .triangulator.fillrule import RoundingReport as RoundingReport, check_rounded as check_rounded
-    from .validator import ValidationReport as ValidationReport, validate as validate
-    from .validator import check_triangulation as check_triangulation
-    from .validator import is_valid_triangulation as is_valid_triangulation
+    # flake8: the names are used by importers of the package, not here.
+    from .api import triangulate as triangulate  # noqa: F401
+    from .api import triangulate_rings as triangulate_rings  # noqa: F401
+    from .earcut_compat import earcut as earcut  # noqa: F401
+    from .earcut_compat import triangulate_float64 as triangulate_float64  # noqa: F401
+    from .errors import EarclipError as EarclipError  # noqa: F401
+    from .errors import InputError as InputError  # noqa: F401
+    from .errors import InvalidPolygonError as InvalidPolygonError  # noqa: F401
+    from .errors import TriangulationDefectError as TriangulationDefectError  # noqa: F401
+    from .mesh.quality import quality_report as quality_report  # noqa: F401
+    from .mesh.refinement import insert_points as insert_points  # noqa: F401
+    from .mesh.refinement import refine as refine  # noqa: F401
+    from .result import Triangulation as Triangulation  # noqa: F401
+    from .triangulator.fillrule import RoundingReport as RoundingReport  # noqa: F401
+    from .triangulator.fillrule import check_rounded as check_rounded  # noqa: F401
+    from .validator import ValidationReport as ValidationReport  # noqa: F401
+    from .validator import check_triangulation as check_triangulation  # noqa: F401
+    from .validator import is_valid_triangulation as is_valid_triangulation  # noqa: F401
+    from .validator import validate as validate  # noqa: F401
 
 
 def __getattr__(name: str) -> Any:

@@ -107,7 +107,8 @@ def _check_triangle_args(triangle_args: str | None) -> None:
     switches = {c for c in triangle_args if not (c.isdigit() or c == ".")}  # digits: q30, a0.1
     unsupported = sorted(switches - _HARMLESS_TRIANGLE_SWITCHES)
     if unsupported:
-        raise InputError(f"triangle_args {triangle_args!r}: {', '.join(map(repr, unsupported))} asks Triangle for "
+        asked = ", ".join(map(repr, unsupported))
+        raise InputError(f"triangle_args {triangle_args!r}: {asked} asks Triangle for "
                          f"what the {ENGINE} engine does not do (it adds no vertices); pass "
                          f"engine='triangle' for Triangle's own meshing")
 

@@ -42,7 +42,8 @@ def use_validate_and_refine() -> bool:
     refined: Triangulation = refine(t)
     figures: dict[str, Any] = quality_report(refined)
     rounded = check_rounded(triangulate_rings(SQUARE, "evenodd"))
-    return bool(report.valid) and ok and bool(checked.valid) and figures["triangles"] == 7 and bool(rounded.valid)
+    return (bool(report.valid) and ok and bool(checked.valid) and figures["triangles"] == 7
+            and bool(rounded.valid))
 
 
 def use_earcut() -> float:
