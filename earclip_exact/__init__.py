@@ -14,7 +14,8 @@ _EXPORTS = {
     "validate": "validator", "is_valid_triangulation": "validator",
     "check_triangulation": "validator", "ValidationReport": "validator",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",
-    "TriangulationDefectError": "errors", "check_rounded": "triangulator.fillrule",
+    "TriangulationDefectError": "errors",
+    "InputShapeError": "errors", "OptionalDependencyError": "errors", "check_rounded": "triangulator.fillrule",
     "RoundingReport": "triangulator.fillrule", "insert_points": "mesh.refinement",
     "quality_report": "mesh.quality",
 }
@@ -29,7 +30,9 @@ if TYPE_CHECKING:  # what type checkers see (re-exported "as" themselves); at ru
     from .earcut_compat import triangulate_float64 as triangulate_float64  # noqa: F401
     from .errors import EarclipError as EarclipError  # noqa: F401
     from .errors import InputError as InputError  # noqa: F401
+    from .errors import InputShapeError as InputShapeError  # noqa: F401
     from .errors import InvalidPolygonError as InvalidPolygonError  # noqa: F401
+    from .errors import OptionalDependencyError as OptionalDependencyError  # noqa: F401
     from .errors import TriangulationDefectError as TriangulationDefectError  # noqa: F401
     from .mesh.quality import quality_report as quality_report  # noqa: F401
     from .mesh.refinement import insert_points as insert_points  # noqa: F401
