@@ -14,8 +14,8 @@ _EXPORTS = {
     "validate": "validator", "is_valid_triangulation": "validator",
     "check_triangulation": "validator", "ValidationReport": "validator",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",
-    "TriangulationDefectError": "errors",
-    "InputShapeError": "errors", "OptionalDependencyError": "errors", "check_rounded": "triangulator.fillrule",
+    "TriangulationDefectError": "errors", "InputShapeError": "errors",
+    "OptionalDependencyError": "errors", "check_rounded": "triangulator.fillrule",
     "RoundingReport": "triangulator.fillrule", "insert_points": "mesh.refinement",
     "quality_report": "mesh.quality",
 }
