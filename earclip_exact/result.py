@@ -1,6 +1,7 @@
 """The Triangulation result type."""
 from __future__ import annotations
 
+import os
 from fractions import Fraction
 from typing import Any, Literal
 
@@ -86,7 +87,7 @@ class Triangulation:
         from .io.meshes import geo_interface
         return geo_interface(self)
 
-    def write(self, path: str) -> list[str]:
+    def write(self, path: str | os.PathLike[str]) -> list[str]:
         """Write to a mesh file chosen by suffix (see ``earclip_exact.io.meshes.write_mesh``)."""
         from .io.meshes import write_mesh
         return write_mesh(path, self)

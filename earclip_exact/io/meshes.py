@@ -12,6 +12,7 @@ import json
 import os
 import sys
 from collections.abc import Callable
+from fractions import Fraction
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
@@ -33,8 +34,15 @@ def json_document(t: Triangulation) -> dict[str, Any]:
     """The JSON form: float vertices, index triples, and the exact new vertices as strings."""
     document: dict[str, Any] = {"vertices": t.vertices.tolist(), "triangles": t.triangles.tolist()}
     if len(t.vertices) > t.n_input:
-        document["exact_new_vertices"] = [[str(x), str(y)] for x, y in t.exact_vertices[t.n_input:]]
+        document["exact_new_vertices"] = _exact_new_vertices(t)
     return document
+
+
+def _exact_new_vertices(t: Triangulation) -> list[list[str]]:
+    """The rows after the input ones exactly, as ``"p/q"`` strings (``Fraction`` reads them)."""
+    if len(t.vertices) == t.n_input:
+        return []
+    return [[str(Fraction(x)), str(Fraction(y))] for x, y in t.points[t.n_input:]]
 
 
 def _triangle_rings(t: Triangulation) -> list[list[list[list[float]]]]:
@@ -86,9 +94,10 @@ def to_meshio(t: Triangulation, dim: Literal[2, 3] = 3) -> Any:
 
 
 def to_shapely(t: Triangulation) -> Any:
-    """A ``shapely.MultiPolygon`` of the triangles (each counter-clockwise)."""
-    shapely_geometry = _require("shapely.geometry", "to_shapely")
-    return shapely_geometry.shape(geo_interface(t))
+    """A ``shapely.MultiPolygon`` of the triangles (each counter-clockwise), built vectorized."""
+    shapely = _require("shapely", "to_shapely")
+    corners = t.vertices[t.triangles].reshape(-1, 3, 2)
+    return shapely.multipolygons(shapely.polygons(corners))  # shapely closes each ring
 
 
 def _require(module: str, what: str) -> Any:
@@ -169,7 +178,7 @@ def _write_text(path: str, text: str) -> list[str]:
 
 
 def _write_npz(path: str, t: Triangulation) -> list[str]:
-    exact = [[str(x), str(y)] for x, y in t.exact_vertices[t.n_input:]]
+    exact = _exact_new_vertices(t)
     try:
         with open(path, "wb") as handle:
             np.savez(handle, vertices=t.vertices, triangles=t.triangles,
