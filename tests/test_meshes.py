@@ -93,7 +93,7 @@ def test_round_trip(tmp_path, result, suffix, how):
     if how == "cli":
         assert main(["triangulate", str(polygon_file(tmp_path)), "-o", str(out)]) == 0
     else:
-        written = result.write(str(out))
+        written = result.write(out)  # a path-like
         assert str(out) in written
     vertices, triangles, coords = read_back(out, suffix)
     if vertices is not None:
