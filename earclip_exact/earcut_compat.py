@@ -95,12 +95,12 @@ def deviation(vertices: Sequence[Any] | npt.ArrayLike, holes: Sequence[int] | No
 def _exact_deviation(vertices: Any, holes: Any, dim: int, triangles: Any) -> Fraction:
     flat = [_exact(v, k) for k, v in enumerate(_flat_list(vertices))]
     count = len(flat) // dim
-    starts = [0] + [int(h) for h in _flat_list(holes or [])] + [count]
+    starts = [0] + [int(h) for h in _flat_list([] if holes is None else holes, "holes")] + [count]
     area = Fraction(0)
     for ring, (a, b) in enumerate(zip(starts, starts[1:])):
         ring_area = abs(_ring_area2(flat, a, b, dim))
         area += ring_area if ring == 0 else -ring_area
-    indices = [int(i) for i in _flat_list(triangles)]
+    indices = [int(i) for i in _flat_list(triangles, "triangles")]
     covered = Fraction(0)
     for t in range(0, len(indices) - 2, 3):
         a, b, c = (indices[t + j] * dim for j in range(3))
@@ -128,9 +128,13 @@ def _exact(value: Any, k: int) -> Fraction:
         raise InputError(f"{value!r} is not a finite real number", where=f"coordinate {k}") from None
 
 
-def _flat_list(values: Any) -> list[Any]:
+def _flat_list(values: Any, what: str = "vertices") -> list[Any]:
+    """A flat sequence as a list; InputError for a string, a scalar or None (not a sequence)."""
     if isinstance(values, np.ndarray):
         return list(values.reshape(-1).tolist())
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+        raise InputError(f"{what} must be a flat sequence of numbers, got {type(values).__name__}: "
+                         f"{values!r:.60}")
     return list(values)
 
 
@@ -282,7 +286,7 @@ def _flat_rings(vertices: Any, holes: Any, dim: Any) -> list[list[Any]]:
     if len(flat) % dim:
         raise InputError(f"{len(flat)} coordinates is not a multiple of dim={dim}")
     count = len(flat) // dim
-    hole_list = [] if holes is None else _flat_list(holes)
+    hole_list = [] if holes is None else _flat_list(holes, "holes")
     starts = [0] + [_hole_index(h, count) for h in hole_list] + [count]
     if any(b < a for a, b in zip(starts, starts[1:])):
         raise InputError(f"hole indices must increase and lie in [0, {count}]: {hole_list}")

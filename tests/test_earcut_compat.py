@@ -152,6 +152,13 @@ def test_steiner_point_on_an_edge_becomes_a_vertex_of_that_ring():
     assert triangulate_float64(vertices, [4, 7, 8, 9]).tolist() == indices
 
 
+@pytest.mark.parametrize("vertices, holes", [(None, None), ("0 0 1 0 0 1", None), (3, None),
+                                             ([0, 0, 1, 0, 0, 1], 4), ([0, 0, 1, 0, 0, 1], "1")])
+def test_earcut_arguments_that_are_not_sequences(vertices, holes):
+    with pytest.raises(InputError, match="flat sequence"):
+        earcut(vertices, holes)
+
+
 def test_flatten_as_earcut():
     assert flatten([[[0, 0, 1], [1, 0, 1], [1, 1, 1]]]) == {
         "vertices": [0, 0, 1, 1, 0, 1, 1, 1, 1], "holes": [], "dimensions": 3}
