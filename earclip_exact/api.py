@@ -1,5 +1,8 @@
-"""The public API: triangulate, triangulate_rings, and earcut's flat forms for people switching."""
-from fractions import Fraction
+"""The public API: triangulate and triangulate_rings (earcut's flat forms are in earcut_compat)."""
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
 
 import numpy as np
 from predicates import to_float
@@ -10,11 +13,14 @@ from .errors import InputError
 from .triangulator.inputs import read_polygon
 from .result import Triangulation
 from .triangulator.core import triangulate_loops
+from .types import Coordinate, FillRule, Method, PolygonLike
 
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 
-def triangulate(rings, *, fill_rule=None, refine=False, points=None, method=None):
+def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine: bool = False,
+                points: Iterable[tuple[Coordinate, Coordinate]] | None = None,
+                method: Method | None = None) -> Triangulation:
     """Triangulate a polygon with holes exactly.
 
     Parameters
@@ -83,17 +89,19 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None, method=None
     else:
         from .triangulator.fillrule import build_fill_boundary
         result = _finish(polygon, build_fill_boundary(polygon, fill_rule), method)
-    points = None if points is None else list(points)
-    if points:
+    extra = None if points is None else list(points)
+    if extra:
         from .mesh.refinement import insert_points
-        return insert_points(result, points)  # inserting ends with a full pass of flips
+        inserted: Triangulation = insert_points(result, extra)  # ends with a full pass of flips
+        return inserted
     if refine:
         from .mesh.refinement import refine as refine_triangulation
         result = refine_triangulation(result)
     return result
 
 
-def triangulate_rings(rings, fill_rule="nonzero", *, refine=False):
+def triangulate_rings(rings: PolygonLike, fill_rule: FillRule = "nonzero", *,
+                      refine: bool = False) -> Triangulation:
     """Triangulate a set of rings with no outer/hole roles, under a fill rule.
 
     Rings may come in any order and orientation and may cross each other or themselves (font
@@ -112,14 +120,14 @@ def triangulate_rings(rings, fill_rule="nonzero", *, refine=False):
     return triangulate(rings, fill_rule=fill_rule, refine=refine)
 
 
-def _check_options(fill_rule, refine):
+def _check_options(fill_rule: object, refine: object) -> None:
     if fill_rule is not None and fill_rule not in FILL_RULES:
         raise InputError(f"unknown fill_rule {fill_rule!r}; expected None or one of {FILL_RULES}")
     if refine is not False and refine is not True:
         raise InputError(f"refine must be True or False, got {refine!r}")
 
 
-def _check_method(method):
+def _check_method(method: object) -> str:
     if method is None:
         return "auto"
     if not isinstance(method, str) or method not in core.METHODS:
@@ -127,7 +135,7 @@ def _check_method(method):
     return method
 
 
-def _triangulate_strict(polygon, method="auto"):
+def _triangulate_strict(polygon: Any, method: str = "auto") -> Triangulation:
     """The strict rule: one call of the compiled pipeline; on a failure, the error with its
     witness, or (three edges crossing at one point) the exact arrangement's boundary."""
     raw = core.triangulate_strict(polygon, ring_area_sign, method)
@@ -136,14 +144,14 @@ def _triangulate_strict(polygon, method="auto"):
     return _finish(polygon, boundary_after_failure(polygon, raw), method)
 
 
-def _finish(polygon, boundary, method="auto"):
+def _finish(polygon: Any, boundary: Any, method: str = "auto") -> Triangulation:
     triangles = triangulate_loops(boundary.points, boundary.loops, core.loop_method(method))
     rep = np.asarray(boundary.representative, dtype=np.int64)
     array = rep[triangles].reshape(-1, 3)
     return _result(polygon, array, boundary.new_points)
 
 
-def _result(polygon, triangles, new_points=()):
+def _result(polygon: Any, triangles: Any, new_points: Any = ()) -> Triangulation:
     """The Triangulation over the input vertices (then any new points) of `polygon`."""
     xy = polygon.exact_float_xy()
     n = len(polygon.ring_starts) and polygon.ring_starts[-1]
@@ -152,104 +160,3 @@ def _result(polygon, triangles, new_points=()):
     points = list(zip(polygon.xs, polygon.ys)) + list(new_points)
     vertices = np.array([(to_float(x), to_float(y)) for x, y in points], dtype=np.float64).reshape(-1, 2)
     return Triangulation(vertices, triangles, points, n)
-
-
-def _flat_rings(vertices, holes, dim):
-    """Rings of (x, y) from earcut's flat coordinates and hole start indices."""
-    if isinstance(dim, bool) or not isinstance(dim, (int, np.integer)) or dim < 2:
-        raise InputError(f"dim must be an integer >= 2, got {dim!r}")
-    flat = list(vertices.reshape(-1).tolist() if isinstance(vertices, np.ndarray) else vertices)
-    if len(flat) % dim:
-        raise InputError(f"{len(flat)} coordinates is not a multiple of dim={dim}")
-    count = len(flat) // dim
-    holes = [] if holes is None else list(np.asarray(holes).reshape(-1).tolist()
-                                          if isinstance(holes, np.ndarray) else holes)
-    starts = [0] + [_hole_index(h, count) for h in holes] + [count]
-    if any(b < a for a, b in zip(starts, starts[1:])):
-        raise InputError(f"hole indices must increase and lie in [0, {count}]: {holes}")
-    points = [flat[i * dim:(i + 1) * dim] for i in range(count)]
-    return [points[a:b] for a, b in zip(starts, starts[1:])]
-
-
-def _hole_index(h, count):
-    if isinstance(h, bool) or not isinstance(h, (int, np.integer)) or not 0 <= h <= count:
-        raise InputError(f"hole index {h!r} is not a vertex index in [0, {count}]")
-    return int(h)
-
-
-def _project_planar(rings):
-    """Drop the coordinate of the largest component of the outer ring's Newell normal (exactly)."""
-    outer = rings[0] if rings else []
-    normal = [Fraction(0)] * 3
-    for i, p in enumerate(outer):
-        q = outer[(i + 1) % len(outer)]
-        try:
-            a = [Fraction(v) for v in p[:3]]
-            b = [Fraction(v) for v in q[:3]]
-        except (TypeError, ValueError, OverflowError):
-            raise InputError(f"vertex {i} has a coordinate that is not a finite real: {p!r}") from None
-        normal[0] += (a[1] - b[1]) * (a[2] + b[2])
-        normal[1] += (a[2] - b[2]) * (a[0] + b[0])
-        normal[2] += (a[0] - b[0]) * (a[1] + b[1])
-    drop = max(range(3), key=lambda k: (abs(normal[k]), k == 2))
-    keep = {0: (1, 2), 1: (2, 0), 2: (0, 1)}[drop]  # cyclic order: seen from +axis, turns are kept
-    if normal[drop] < 0:
-        keep = keep[::-1]  # seen from the normal's side, so that the triangles face the normal
-    return [[(p[keep[0]], p[keep[1]]) for p in ring] for ring in rings]
-
-
-def earcut(vertices, holes=None, dim=2):
-    """Drop-in for mapbox/earcut's flat API: triangle vertex indices as a flat list.
-
-    Parameters
-    ----------
-    vertices : sequence of numbers
-        Flat coordinates ``[x0, y0, x1, y1, ...]`` (``dim`` numbers a vertex).
-    holes : sequence of int, optional
-        Index (in vertices, not coordinates) where each hole starts.
-    dim : int
-        Coordinates per vertex. With 2, the (x, y) plane. With 3 or more, the polygon is taken
-        as planar in 3-D and projected exactly by dropping the coordinate of the largest
-        component of its Newell normal (coordinates beyond the third are ignored); the indices
-        are unchanged and the triangles turn counter-clockwise seen from the normal's side.
-
-    Returns
-    -------
-    list of int
-        Three indices a triangle, as earcut returns them; unlike earcut, exact and conforming.
-
-    Examples
-    --------
-    >>> indices = earcut([0, 0, 4, 0, 4, 4, 0, 4, 1, 1, 2, 1, 2, 2], holes=[4])
-    >>> len(indices) // 3  # n + 2 h - 2 triangles for n vertices and h holes
-    7
-    >>> len(earcut([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0], dim=3))  # a square in the plane z = 0
-    6
-    """
-    rings = _flat_rings(vertices, holes, dim)
-    rings = _project_planar(rings) if dim >= 3 else rings
-    return triangulate(rings).flat()
-
-
-def triangulate_float64(vertices, ring_end_indices):
-    """The mapbox_earcut form: (n, 2) float64 vertices and each ring's end index; flat uint32 indices.
-
-    Examples
-    --------
-    >>> flat = triangulate_float64(np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float), [4])
-    >>> flat.dtype, len(flat), sorted(set(flat.tolist()))
-    (dtype('uint32'), 6, [0, 1, 2, 3])
-    """
-    array = np.asarray(vertices)
-    if array.ndim != 2 or array.shape[1] != 2:
-        raise InputError(f"vertices must have shape (n, 2), got {array.shape}")
-    ends = np.asarray(ring_end_indices).reshape(-1)
-    if ends.dtype.kind not in "iu":
-        raise InputError(f"ring end indices must be integers, got {ends.dtype}: {ends.tolist()[:5]}")
-    ends = [int(e) for e in ends.tolist()]
-    starts = [0] + ends[:-1]
-    if ends and ends[-1] != len(array) or any(b < a for a, b in zip(starts, ends)):
-        raise InputError(f"ring end indices must increase and end at {len(array)}: {ends}")
-    rings = [array[a:b] for a, b in zip(starts, ends)]
-    flat = triangulate(rings).triangles.reshape(-1)
-    return flat.astype(np.uint32)

@@ -1,4 +1,10 @@
 """The error types of earclip_exact: one base class, narrow subclasses carrying structured data."""
+from __future__ import annotations
+
+from collections.abc import Iterable
+from fractions import Fraction
+from typing import Any
+
 from predicates import to_float
 
 
@@ -15,9 +21,23 @@ class InputError(EarclipError, ValueError):
         What part of the input is wrong, e.g. ``"ring 1, vertex 3"``.
     """
 
-    def __init__(self, message, where=None):
+    where: str | None
+
+    def __init__(self, message: str, where: str | None = None) -> None:
         self.where = where
         super().__init__(f"{where}: {message}" if where else message)
+
+
+class InputShapeError(InputError, TypeError):
+    """An argument of the wrong shape or kind where a drop-in's original raises TypeError.
+
+    mapbox_earcut refuses vertices that are not an (n, 2) array with a TypeError; code written for
+    it keeps working, and code that catches InputError (a ValueError) does too.
+    """
+
+
+class OptionalDependencyError(EarclipError, ImportError):
+    """A feature needs an optional package that is not installed; the message says what to install."""
 
 
 class InvalidPolygonError(EarclipError, ValueError):
@@ -37,7 +57,14 @@ class InvalidPolygonError(EarclipError, ValueError):
         A short statement of the cause ("edges cross", "hole outside the outer ring", ...).
     """
 
-    def __init__(self, reason, witness, winding, rings=(), edges=()):
+    reason: str
+    witness: tuple[Fraction, Fraction]
+    winding: int
+    rings: tuple[int, ...]
+    edges: tuple[tuple[int, int], ...]
+
+    def __init__(self, reason: str, witness: tuple[Fraction, Fraction], winding: int,
+                 rings: Iterable[int] = (), edges: Iterable[tuple[int, int]] = ()) -> None:
         self.reason = reason
         self.witness = witness
         self.winding = winding
@@ -60,7 +87,9 @@ class TriangulationDefectError(EarclipError, ValueError):
         The defect found (a ``validate.Defect``).
     """
 
-    def __init__(self, defect):
+    defect: Any
+
+    def __init__(self, defect: Any) -> None:
         self.defect = defect
         super().__init__(str(defect))
 
@@ -83,7 +112,8 @@ class InternalError(AssertionError):
         The loops of point ids handed to that stage.
     """
 
-    def __init__(self, message, stage="core", where=(), points=None, loops=None):
+    def __init__(self, message: str, stage: str = "core", where: Iterable[int] = (),
+                 points: list[Any] | None = None, loops: list[list[int]] | None = None) -> None:
         self.stage = stage
         self.where = tuple(where)
         self.points = points
