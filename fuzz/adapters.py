@@ -165,7 +165,11 @@ def resolve(name):
     module, sep, attr = name.partition(":")
     if not sep:
         raise ValueError(f"unknown target {name!r}: use one of {', '.join(BUILTIN)} or module:function")
-    function = getattr(importlib.import_module(module), attr)
+    if not module or not attr:
+        raise ValueError(f"target {name!r} is not of the form module:function")
+    function = getattr(importlib.import_module(module), attr, None)
+    if not callable(function):
+        raise ValueError(f"module {module!r} has no function {attr!r}")
     return lambda rings: normalize_answer(function(rings))
 
 

@@ -87,6 +87,15 @@ def save_case(out_dir, target, family, rings, kinds, seed, message=None):
     return path
 
 
+FINDINGS_DIR = "fuzz-findings"
+SHIPPED_CORPUS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus")
+
+
+def default_out_dir(target_name):
+    """Where ``run`` saves the findings for a target by default: ``fuzz-findings/TARGET`` here."""
+    return os.path.join(FINDINGS_DIR, target_name.replace(":", "_"))
+
+
 def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None, per_kind=3,
                  shrink_seconds=60.0, timeout=10.0, memory_mb=2048, progress=sys.stderr):
     """Fuzz one target for ``seconds``; save each new failure, shrunk; return the ``Tally``.
@@ -98,7 +107,8 @@ def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None,
     families : list of str, optional
         Strategy families to draw from (all well-formed ones by default).
     out_dir : str, optional
-        Where failures go; ``fuzz/corpus/TARGET`` by default.
+        Where failures go; ``fuzz-findings/TARGET`` under the current directory by default (the
+        corpus shipped in the package is never written to).
     per_kind : int
         At most this many shrunk examples are saved per primary defect kind.
     progress : file or None
@@ -110,8 +120,7 @@ def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None,
 
     from .strategies import cases, check_families
     families = check_families(families)
-    out_dir = out_dir or os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus",
-                                      target_name.replace(":", "_"))
+    out_dir = out_dir or default_out_dir(target_name)
     tally = Tally()
     deadline = time.monotonic() + seconds
     last_print = [0.0]
@@ -127,6 +136,7 @@ def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None,
             progress.flush()
 
     with Target(target_name, timeout=timeout, memory_mb=memory_mb) as target:
+        target.start()  # a target that cannot be imported fails here, with its import error
         round_number = 0
         while time.monotonic() < deadline:
             state = {"kind": None, "since": None, "failing": {}}
@@ -257,18 +267,27 @@ def replay(path, target_name=None, timeout=10.0, memory_mb=2048):
     """Replay a corpus (directory or file); return a list of ``(file, target, kinds)``.
 
     The target is ``target_name`` if given, else the one in each case's description, else the
-    name of the directory.
+    name of the directory when that is a built-in target; otherwise ``ValueError`` says to name
+    one. A case file that is not JSON raises ``ValueError`` naming it.
     """
+    from .adapters import BUILTIN
     results = []
     targets = {}
     try:
         for file in corpus_files(path):
             meta = read_meta(file)
-            name = target_name or meta.get("target") or os.path.basename(os.path.dirname(os.path.abspath(file)))
+            folder = os.path.basename(os.path.dirname(os.path.abspath(file)))
+            name = target_name or meta.get("target") or (folder if folder in BUILTIN else None)
+            if name is None:
+                raise ValueError(f"{file}: no target recorded for this case (no .meta.json beside "
+                                 "it naming one); pass --target NAME")
             if name not in targets:
                 targets[name] = Target(name, timeout=timeout, memory_mb=memory_mb)
-            with open(file, encoding="utf-8") as handle:
-                rings = json.load(handle)
+            try:
+                with open(file, encoding="utf-8") as handle:
+                    rings = json.load(handle)
+            except (OSError, ValueError) as exc:
+                raise ValueError(f"{file}: not a readable rings file ({exc})") from None
             family = meta.get("family")
             kinds = judge(rings, targets[name].run(rings), family if family in ILL_FORMED_FAMILIES else None)
             results.append((file, name, kinds))

@@ -4,14 +4,13 @@ libFuzzer (through atheris) mutates byte strings; hypothesis turns each into a c
 families (``fuzz_one_input``), so every input is still a well-formed polygon built from small
 integers. Coverage is only seen in this process, so the target runs in-process here (no worker,
 no caps): use it for earclip_exact or a ``module:function`` you trust not to crash the process.
-Failures are reduced (holes, then vertices) and written to the corpus as in ``run``.
+Failures are reduced (holes, then vertices) and written under ``fuzz-findings/TARGET`` as in ``run``.
 """
-import os
 import sys
 import time
 
 from .adapters import resolve
-from .campaign import reduce_case, save_case
+from .campaign import default_out_dir, reduce_case, save_case
 from .judge import judge, primary_kind
 from .targets import Outcome
 from .worker import error_answer
@@ -49,8 +48,7 @@ def run_atheris(target_name, families=None, seconds=60, seed=0, out_dir=None, pe
 
     from .strategies import cases, check_families
     families = check_families(families)
-    out_dir = out_dir or os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus",
-                                      target_name.replace(":", "_"))
+    out_dir = out_dir or default_out_dir(target_name)
     target = InProcessTarget(target_name)
     saved = {}
 

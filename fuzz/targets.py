@@ -22,6 +22,10 @@ from dataclasses import dataclass, field
 
 from .adapters import BUILTIN, PEER_MODULES
 
+class TargetError(ValueError):
+    """A target that cannot be run at all: an unknown name, or a module or function that does not import."""
+
+
 PEERS = ("mapbox_earcut", "earcut_py", "triangle", "shapely", "manifold3d")
 STARTUP_SECONDS = 120.0
 
@@ -92,7 +96,7 @@ class Target:
 
     def __init__(self, name, timeout=10.0, memory_mb=2048):
         if name not in BUILTIN and ":" not in name:
-            raise ValueError(f"unknown target {name!r}: use one of {', '.join(BUILTIN)} or module:function")
+            raise TargetError(f"unknown target {name!r}: use one of {', '.join(BUILTIN)} or module:function")
         self.name = name
         self.timeout = timeout
         self.memory_mb = memory_mb
@@ -116,9 +120,13 @@ class Target:
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=env)
         self.buffer = b""
         line = self.read_line(STARTUP_SECONDS)
-        if line is None or not json.loads(line).get("ready"):
+        answer = json.loads(line) if line is not None else {}
+        if not answer.get("ready"):
             self.kill()
-            raise RuntimeError(f"the worker for target {self.name!r} did not start")
+            if "error" in answer:
+                raise TargetError(f"target {self.name!r} cannot be loaded: {answer['error']}")
+            raise TargetError(f"the worker for target {self.name!r} did not start within "
+                              f"{STARTUP_SECONDS:.0f} s")
 
     def read_line(self, seconds):
         """Return one line from the worker, or None at EOF or after ``seconds``."""

@@ -1,7 +1,7 @@
 """The worker subprocess: ``python -m fuzz.worker TARGET MEMORY_MB``, one JSON request per line.
 
 It caps its own address space (``resource.setrlimit(RLIMIT_AS)``), answers ``{"ready": true}``
-once the target is imported, then reads one ``{"rings": ...}`` line at a time and answers one line
+once the target is imported (or ``{"ready": false, "error": ...}`` when it cannot be, and exits), then reads one ``{"rings": ...}`` line at a time and answers one line
 with the target's triangles or the error it raised. The protocol uses a private copy of the
 original standard output; file descriptor 1 is pointed at standard error, so that a target that
 prints cannot corrupt the answers.
@@ -47,9 +47,14 @@ def serve(target, megabytes):
     os.dup2(2, 1)
     cap_memory(megabytes)
     from .adapters import PEER_MODULES, resolve
-    run = resolve(target)
-    if target in PEER_MODULES:
-        __import__(PEER_MODULES[target])
+    try:
+        run = resolve(target)
+        if target in PEER_MODULES:
+            __import__(PEER_MODULES[target])
+    except Exception as exc:  # the target cannot be imported: say why, then stop
+        out.write(json.dumps({"ready": False, "error": f"{type(exc).__name__}: {exc}"}) + "\n")
+        out.flush()
+        return
     out.write(json.dumps({"ready": True}) + "\n")
     out.flush()
     for line in sys.stdin:

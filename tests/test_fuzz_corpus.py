@@ -76,7 +76,11 @@ def test_import_fuzz_needs_no_hypothesis(tmp_path):
     import subprocess
     code = ("import sys; sys.modules['hypothesis'] = None\n"
             "import fuzz, fuzz.targets, fuzz.judge, fuzz.campaign, fuzz.cli, fuzz.oracle\n"
-            "assert fuzz.cli.main(['replay', sys.argv[1]]) == 0\n")
+            "assert fuzz.cli.main(['replay', sys.argv[1]]) == 0\n"
+            "assert fuzz.cli.main(['run', '--seconds', '1']) == 2\n")  # names the extra
+    (tmp_path / "square.json").write_text("[[[0, 0], [1, 0], [1, 1], [0, 1]]]")
+    (tmp_path / "square.meta.json").write_text('{"target": "earclip_exact"}')
     root = Path(__file__).resolve().parent.parent
     done = subprocess.run([sys.executable, "-c", code, str(tmp_path)], cwd=root, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
+    assert "pip install 'earclip-exact[fuzz]'" in done.stderr
