@@ -14,7 +14,7 @@ from .triangulator.core import triangulate_loops
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 
-def triangulate(rings, *, fill_rule=None, refine=False, points=None):
+def triangulate(rings, *, fill_rule=None, refine=False, points=None, **unknown):
     """Triangulate a polygon with holes exactly.
 
     Parameters
@@ -53,7 +53,8 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
     Raises
     ------
     InputError
-        Unusable input: not numbers, NaN or infinity, wrong shapes, an unknown option.
+        Unusable input: not numbers, NaN or infinity, wrong shapes, an unknown option (an
+        unknown keyword argument included).
     InvalidPolygonError
         Under the strict rule, the winding number is outside {0, 1} somewhere; the error carries
         an exact ``witness`` point and its ``winding`` number.
@@ -69,13 +70,14 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
     >>> triangulate([[(0, 0), (4, 0), (4, 4), (0, 4)], [(1, 1), (1, 2), (2, 2)]]).triangles.shape
     (7, 3)
     """
-    _check_options(fill_rule, refine)
+    _check_options(fill_rule, refine, unknown, "triangulate", ("fill_rule", "refine", "points"))
     polygon = read_polygon(rings)
     if fill_rule is None:
         result = _triangulate_strict(polygon)
     else:
         from .triangulator.fillrule import build_fill_boundary
         result = _finish(polygon, build_fill_boundary(polygon, fill_rule))
+        result.fill_rule = fill_rule
     points = None if points is None else list(points)
     if points:
         from .mesh.refinement import insert_points
@@ -86,7 +88,7 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None):
     return result
 
 
-def triangulate_rings(rings, fill_rule="nonzero", *, refine=False):
+def triangulate_rings(rings, fill_rule="nonzero", *, refine=False, **unknown):
     """Triangulate a set of rings with no outer/hole roles, under a fill rule.
 
     Rings may come in any order and orientation and may cross each other or themselves (font
@@ -100,12 +102,16 @@ def triangulate_rings(rings, fill_rule="nonzero", *, refine=False):
     Triangulation
         As for ``triangulate``; crossing points are new vertices after the input ones.
     """
+    _check_options(fill_rule, refine, unknown, "triangulate_rings", ("fill_rule", "refine"))
     if fill_rule is None:
         raise InputError(f"triangulate_rings needs a fill rule, one of {FILL_RULES}")
     return triangulate(rings, fill_rule=fill_rule, refine=refine)
 
 
-def _check_options(fill_rule, refine):
+def _check_options(fill_rule, refine, unknown=None, function="triangulate", known=()):
+    if unknown:
+        raise InputError(f"unknown option{'s' if len(unknown) > 1 else ''} "
+                         f"{', '.join(map(repr, sorted(unknown)))}; {function} takes {', '.join(known)}")
     if fill_rule is not None and fill_rule not in FILL_RULES:
         raise InputError(f"unknown fill_rule {fill_rule!r}; expected None or one of {FILL_RULES}")
     if refine is not False and refine is not True:
@@ -143,17 +149,26 @@ def _flat_rings(vertices, holes, dim):
     """Rings of (x, y) from earcut's flat coordinates and hole start indices."""
     if isinstance(dim, bool) or not isinstance(dim, (int, np.integer)) or dim < 2:
         raise InputError(f"dim must be an integer >= 2, got {dim!r}")
-    flat = list(vertices.reshape(-1).tolist() if isinstance(vertices, np.ndarray) else vertices)
+    flat = _index_or_number_list(vertices, "vertices", "flat coordinates [x0, y0, x1, y1, ...]")
     if len(flat) % dim:
         raise InputError(f"{len(flat)} coordinates is not a multiple of dim={dim}")
     count = len(flat) // dim
-    holes = [] if holes is None else list(np.asarray(holes).reshape(-1).tolist()
-                                          if isinstance(holes, np.ndarray) else holes)
+    holes = [] if holes is None else _index_or_number_list(holes, "holes", "hole start indices")
     starts = [0] + [_hole_index(h, count) for h in holes] + [count]
     if any(b < a for a, b in zip(starts, starts[1:])):
         raise InputError(f"hole indices must increase and lie in [0, {count}]: {holes}")
     points = [flat[i * dim:(i + 1) * dim] for i in range(count)]
     return [points[a:b] for a, b in zip(starts, starts[1:])]
+
+
+def _index_or_number_list(value, name, what):
+    """A flat list from a sequence or array argument of earcut's API, or InputError saying what is expected."""
+    if isinstance(value, np.ndarray):
+        return value.reshape(-1).tolist()
+    if value is None or isinstance(value, (str, bytes, dict, set, frozenset)) or not hasattr(value, "__len__"):
+        raise InputError(f"{name} must be a sequence of {what}, got {type(value).__name__}"
+                         + (f" {value!r}" if isinstance(value, (int, float)) else ""))
+    return list(value)
 
 
 def _hole_index(h, count):
@@ -162,25 +177,61 @@ def _hole_index(h, count):
     return int(h)
 
 
+def _exact_xyz(rings):
+    """Every vertex's first three coordinates as Fractions; InputError naming the vertex otherwise."""
+    out, index = [], 0
+    for ring in rings:
+        exact = []
+        for p in ring:
+            try:
+                exact.append(tuple(_exact_real(v) for v in p[:3]))
+            except (TypeError, ValueError, OverflowError):
+                raise InputError(f"a coordinate is not a finite real: {list(p)!r}", f"vertex {index}") from None
+            index += 1
+        out.append(exact)
+    return out
+
+
+def _exact_real(value):
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        raise TypeError(value)
+    return Fraction(value)
+
+
 def _project_planar(rings):
-    """Drop the coordinate of the largest component of the outer ring's Newell normal (exactly)."""
-    outer = rings[0] if rings else []
+    """Project planar 3-D rings to 2-D exactly: drop the axis of the largest Newell-normal component.
+
+    The kept pair is the cyclic one ((y, z), (z, x) or (x, y)), seen from the positive side of
+    the dropped axis, so that dim=3 input in the plane z = 0 gives exactly what dim=2 gives.
+    Every vertex must lie exactly in the plane of the outer ring; InputError names the first
+    that does not.
+    """
+    exact = _exact_xyz(rings)
+    outer = exact[0] if exact else []
     normal = [Fraction(0)] * 3
-    for i, p in enumerate(outer):
-        q = outer[(i + 1) % len(outer)]
-        try:
-            a = [Fraction(v) for v in p[:3]]
-            b = [Fraction(v) for v in q[:3]]
-        except (TypeError, ValueError, OverflowError):
-            raise InputError(f"vertex {i} has a coordinate that is not a finite real: {p!r}") from None
+    for i, a in enumerate(outer):
+        b = outer[(i + 1) % len(outer)]
         normal[0] += (a[1] - b[1]) * (a[2] + b[2])
         normal[1] += (a[2] - b[2]) * (a[0] + b[0])
         normal[2] += (a[0] - b[0]) * (a[1] + b[1])
+    if any(normal):
+        origin = outer[0]
+        index = 0
+        for ring in exact:
+            for p in ring:
+                if sum(n * (c - o) for n, c, o in zip(normal, p, origin)) != 0:
+                    raise InputError(
+                        f"{_format_xyz(p)} is not in the plane of the outer ring (exactly); "
+                        "earcut with dim >= 3 takes planar polygons only: project nearly planar "
+                        "input to 2-D yourself and pass dim=2", f"vertex {index}")
+                index += 1
     drop = max(range(3), key=lambda k: (abs(normal[k]), k == 2))
     keep = {0: (1, 2), 1: (2, 0), 2: (0, 1)}[drop]  # cyclic order: seen from +axis, turns are kept
-    if normal[drop] < 0:
-        keep = keep[::-1]  # seen from the normal's side, so that the triangles face the normal
     return [[(p[keep[0]], p[keep[1]]) for p in ring] for ring in rings]
+
+
+def _format_xyz(p):
+    return "(" + ", ".join(str(v) for v in p) + ")"
 
 
 def earcut(vertices, holes=None, dim=2):
@@ -193,10 +244,14 @@ def earcut(vertices, holes=None, dim=2):
     holes : sequence of int, optional
         Index (in vertices, not coordinates) where each hole starts.
     dim : int
-        Coordinates per vertex. With 2, the (x, y) plane. With 3 or more, the polygon is taken
-        as planar in 3-D and projected exactly by dropping the coordinate of the largest
-        component of its Newell normal (coordinates beyond the third are ignored); the indices
-        are unchanged and the triangles turn counter-clockwise seen from the normal's side.
+        Coordinates per vertex. With 2, the (x, y) plane. With 3 or more, the polygon must be
+        planar in 3-D, exactly (every vertex in the plane of the outer ring; InputError names
+        the first that is not); it is projected exactly by dropping the coordinate of the
+        largest component of its Newell normal (coordinates beyond the third are ignored). The
+        indices are unchanged. The orientation rule is the same for every dim: triangles are
+        counter-clockwise in the projection, seen from the positive side of the dropped axis
+        (for a polygon in the plane z = 0, exactly the dim=2 answer, whatever the rings'
+        orientation).
 
     Returns
     -------
@@ -229,12 +284,13 @@ def triangulate_float64(vertices, ring_end_indices):
     if array.ndim != 2 or array.shape[1] != 2:
         raise InputError(f"vertices must have shape (n, 2), got {array.shape}")
     ends = np.asarray(ring_end_indices).reshape(-1)
-    if ends.dtype.kind not in "iu":
+    if ends.size and ends.dtype.kind not in "iu":  # an empty list comes as float64: no values to judge
         raise InputError(f"ring end indices must be integers, got {ends.dtype}: {ends.tolist()[:5]}")
     ends = [int(e) for e in ends.tolist()]
     starts = [0] + ends[:-1]
-    if ends and ends[-1] != len(array) or any(b < a for a, b in zip(starts, ends)):
-        raise InputError(f"ring end indices must increase and end at {len(array)}: {ends}")
+    if (ends[-1] if ends else 0) != len(array) or any(b < a for a, b in zip(starts, ends)):
+        raise InputError(f"ring end indices must increase and end at {len(array)} (the vertex "
+                         f"count, so that every vertex is in a ring): got {ends}")
     rings = [array[a:b] for a, b in zip(starts, ends)]
     flat = triangulate(rings).triangles.reshape(-1)
     return flat.astype(np.uint32)

@@ -22,12 +22,16 @@ class Triangulation:
         How many rows of ``vertices`` come from the input.
     exact_vertices : list of (Fraction, Fraction)
         Every vertex exactly; equal to ``vertices`` for the input rows when those are floats.
+    fill_rule : str or None
+        The fill rule the triangles were made for (None: the strict rule); ``validate(rings, t)``
+        reads it, with the exact vertices.
     """
 
-    def __init__(self, vertices, triangles, points, n_input):
+    def __init__(self, vertices, triangles, points, n_input, fill_rule=None):
         self.vertices = vertices
         self.triangles = triangles
         self.n_input = n_input
+        self.fill_rule = fill_rule
         # Exact coordinates, one pair per vertex, as exact Python numbers; None when `vertices`
         # holds every vertex exactly (float input), in which case they are made on first use.
         self._points = points
@@ -72,14 +76,14 @@ class Triangulation:
         (4, [0, 1, 2, 3], 4)
         """
         import numpy as np
-        used = np.zeros(len(self._points), dtype=bool)
+        used = np.zeros(len(self.vertices), dtype=bool)
         used[self.triangles.reshape(-1)] = True
         kept = np.flatnonzero(used).astype(np.int64)
-        renumber = np.full(len(self._points), -1, dtype=np.int64)
+        renumber = np.full(len(self.vertices), -1, dtype=np.int64)
         renumber[kept] = np.arange(len(kept), dtype=np.int64)
-        points = [self._points[i] for i in kept.tolist()]
+        points = None if self._points is None else [self._points[i] for i in kept.tolist()]
         compact = Triangulation(self.vertices[kept], renumber[self.triangles].reshape(-1, 3), points,
-                                int(np.count_nonzero(kept < self.n_input)))
+                                int(np.count_nonzero(kept < self.n_input)), self.fill_rule)
         return compact, kept
 
     def flat(self):

@@ -54,7 +54,7 @@ def test_geojson_polygon(files):
     (SQUARE, [[0, 1, 9]]),
     (SQUARE, {"no": "triangles"}),
     ([[[0, 0], [1, "x"], [0, 1]]], [[0, 1, 2]]),
-    ({"type": "MultiPolygon", "coordinates": [SQUARE]}, [[0, 1, 2]]),
+    ({"type": "LineString", "coordinates": SQUARE[0]}, [[0, 1, 2]]),
 ])
 def test_malformed_input_exits_2_without_traceback(files, capsys, polygon, triangles):
     assert main(["validate", files("p.json", polygon), files("t.json", triangles)]) == 2

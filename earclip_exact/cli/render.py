@@ -26,13 +26,13 @@ def run(args):
     from .validate import load_rings, load_triangles
     from ..io.render import render_svg
     rings = load_rings(args.polygon)
-    triangles, vertices = load_triangles(args.triangles) if args.triangles else (None, None)
+    triangles, vertices, rule = load_triangles(args.triangles) if args.triangles else (None, None, None)
     if args.width < 50:
         raise InputError("--width must be at least 50")
     title = args.title if args.title is not None else " + ".join(
         str(p) for p in (args.polygon, args.triangles) if p)
     text = render_svg(rings, triangles, vertices=vertices, width=args.width, title=title,
-                      fill_rule=args.fill_rule)
+                      fill_rule=args.fill_rule or rule)
     if args.output == "-":
         sys.stdout.write(text)
         return 0

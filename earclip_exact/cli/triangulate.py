@@ -25,8 +25,10 @@ def add_parser(subparsers):
 
 
 def triangulation_document(result):
-    """The JSON form of a Triangulation: float vertices, index triples, exact new vertices."""
+    """The JSON form of a Triangulation: float vertices, index triples, exact new vertices, fill rule."""
     document = {"vertices": result.vertices.tolist(), "triangles": result.triangles.tolist()}
+    if result.fill_rule is not None:
+        document["fill_rule"] = result.fill_rule  # validate and render read it
     if len(result.vertices) > result.n_input:
         document["exact_new_vertices"] = [
             [str(x), str(y)] for x, y in result.exact_vertices[result.n_input:]]
@@ -67,8 +69,7 @@ def _vertex_count(polygon):
 def write_svg(path, polygon, result):
     """Draw the rings and triangles to an SVG file."""
     from ..io.render import render_svg
-    triangles = [[tuple(result.vertices[i]) for i in tri] for tri in result.triangles.tolist()]
-    text = render_svg(_rings_of(polygon), triangles)
+    text = render_svg(polygon, result)  # validated with the exact vertices and the fill rule
     try:
         with open(path, "w", encoding="utf-8") as handle:
             handle.write(text)

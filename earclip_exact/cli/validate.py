@@ -10,6 +10,8 @@ from fractions import Fraction
 from ..errors import InputError
 from ..io.formats import polygon_from_json, read_json
 
+FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
+
 
 def add_parser(subparsers):
     p = subparsers.add_parser(
@@ -24,29 +26,42 @@ def add_parser(subparsers):
     p.add_argument("--json", action="store_true", help="print the full report as JSON")
     p.add_argument("--no-steiner", action="store_true",
                    help="count triangle corners that are not input vertices as defects")
-    p.add_argument("--max-defects", type=int, default=20, help="how many defects to list (default 20)")
-    p.add_argument("--fill-rule", choices=("evenodd", "nonzero", "positive", "negative", "abs_geq_two"),
+    p.add_argument("--max-defects", type=non_negative_int, default=20, metavar="N",
+                   help="how many defects to list in the text report (default 20; 0 lists none)")
+    p.add_argument("--fill-rule", choices=FILL_RULES,
                    help="take the rings as given and validate against the region this rule fills")
     p.set_defaults(run=run)
     return p
 
 
+def non_negative_int(text):
+    """argparse type: an integer of at least 0."""
+    import argparse
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be at least 0, got {value}")
+    return value
+
+
 def load_rings(path):
-    """The rings of a polygon file: earcut rings or a GeoJSON Polygon (one polygon only)."""
+    """The polygon of a file as the validator takes it: earcut rings, or a GeoJSON Polygon or MultiPolygon."""
     polygon = polygon_from_json(read_json(path))
-    if isinstance(polygon, dict):
-        if polygon.get("type") != "Polygon":
-            raise InputError("validate takes one polygon; got a GeoJSON MultiPolygon", where=str(path))
-        polygon = polygon.get("coordinates")
-        if not isinstance(polygon, list):
-            raise InputError("GeoJSON Polygon without a list of coordinates", where=str(path))
+    if isinstance(polygon, dict) and not isinstance(polygon.get("coordinates"), list):
+        raise InputError(f"GeoJSON {polygon.get('type')} without a list of coordinates", where=str(path))
     return polygon
 
 
 def load_triangles(path):
-    """(triangles, vertices) from a triangles file; vertices is None unless the file gives them."""
+    """(triangles, vertices, fill rule) from a triangles file; None for what the file does not give."""
     document = read_json(path)
-    return triangles_from_document(document, str(path))
+    rule = document.get("fill_rule") if isinstance(document, dict) else None
+    if rule is not None and rule not in FILL_RULES:
+        raise InputError(f"unknown 'fill_rule' {rule!r}; expected one of {', '.join(FILL_RULES)}",
+                         where=str(path))
+    return triangles_from_document(document, str(path)) + (rule,)
 
 
 def triangles_from_document(document, where="triangles"):
@@ -76,8 +91,9 @@ def merge_exact_vertices(vertices, exact_new, where):
 def run(args):
     from ..validator.validation import validate
     rings = load_rings(args.polygon)
-    triangles, vertices = load_triangles(args.triangles)
-    report = validate(rings, triangles, vertices, allow_steiner=not args.no_steiner, fill_rule=args.fill_rule)
+    triangles, vertices, rule = load_triangles(args.triangles)
+    report = validate(rings, triangles, vertices, allow_steiner=not args.no_steiner,
+                      fill_rule=args.fill_rule or rule)
     if args.json:
         json.dump(report.to_json(), sys.stdout, indent=1)
         sys.stdout.write("\n")

@@ -19,6 +19,9 @@ def read_json(path):
         raise InputError(f"cannot read the file ({exc.strerror or exc})", where=str(path)) from None
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise InputError(f"not valid JSON ({exc})", where=str(path)) from None
+    except RecursionError:
+        raise InputError("JSON nested too deeply to read (a polygon needs four levels)",
+                         where=str(path)) from None
 
 
 def polygon_from_json(document):

@@ -1,8 +1,11 @@
 """Drawing a polygon and its triangles as SVG text, with the validator's defects highlighted.
 
 Pure text output, no dependency. Coordinates are drawn as floats (this is a picture; nothing is
-decided here). The y axis points up, as in the data.
+decided here). The y axis points up, as in the data. The picture is framed by the exact bounding
+box of the points, so that any input the validator takes draws in full: subnormal coordinates,
+or a box wider than the float range, are mapped to the picture exactly and rounded only there.
 """
+from fractions import Fraction
 from html import escape
 
 import numpy as np
@@ -31,10 +34,11 @@ def render_svg(rings, triangles=None, report=None, *, vertices=None, width=800, 
 
     Parameters
     ----------
-    rings : list of rings
-        As for ``validate``.
-    triangles : array_like, optional
-        Any form ``validate`` accepts (indices, flat indices, coordinate triples).
+    rings : list of rings, GeoJSON mapping, or object with ``__geo_interface__``
+        As for ``validate`` (outer rings solid, holes dashed).
+    triangles : array_like or Triangulation, optional
+        Any form ``validate`` accepts (indices, flat indices, coordinate triples, a
+        ``Triangulation`` with its exact vertices and fill rule).
     report : ValidationReport, optional
         The defects to highlight. When omitted and ``check`` is true, the triangles are validated.
     vertices : array_like, optional
@@ -59,14 +63,15 @@ def render_svg(rings, triangles=None, report=None, *, vertices=None, width=800, 
     >>> svg.startswith("<svg") and "gap" in svg
     True
     """
-    problem = build_problem(rings, triangles, vertices)
+    from ..validator.validation import unpack_triangulation, validate
+    triangles, vertices, fill_rule = unpack_triangulation(triangles, vertices, fill_rule)
+    problem = build_problem(rings, [] if triangles is None else triangles, vertices)
     if report is None and check and triangles is not None:
-        from ..validator.validation import validate
         report = validate(rings, triangles, vertices, fill_rule=fill_rule)
-    xy = problem.xy
-    ring_paths = [xy[ids] for ids in problem.rings if len(ids)]
+    frame = Frame(problem, width)
+    xy = frame.picture_points(problem)
+    ring_paths = [(xy[ids], problem.is_outer(k)) for k, ids in enumerate(problem.rings) if len(ids)]
     tri_xy = xy[problem.triangles] if len(problem.triangles) else np.zeros((0, 3, 2))
-    frame = Frame(xy.reshape(-1, 2), width)
     body, used = [], {"ring"}
     if len(tri_xy):
         used.add("triangle")
@@ -95,46 +100,89 @@ def render_svg(rings, triangles=None, report=None, *, vertices=None, width=800, 
 
 
 class Frame:
-    """The map from data coordinates to picture coordinates (y flipped, margins kept)."""
+    """The map from data coordinates to picture coordinates (y flipped, margins kept).
+
+    Floats are used when they are safe (the points are exact floats and the box's extent is a
+    normal float far from overflow); otherwise every point is mapped with exact rationals from
+    the exact bounding box, and only the picture coordinate is rounded.
+    """
 
     margin = 24
 
-    def __init__(self, points, width):
-        if len(points):
-            lo, hi = points.min(axis=0), points.max(axis=0)
-        else:
-            lo, hi = np.zeros(2), np.ones(2)
-        span = np.maximum(hi - lo, 0)
-        extent = float(max(span.max(), 1e-300)) if span.max() > 0 else 1.0
-        self.lo, self.extent = lo, extent
-        inner = width - 2 * self.margin
-        self.scale = inner / extent
+    def __init__(self, problem, width):
         self.width = int(width)
-        self.height = int(round(float(span[1]) * self.scale)) + 2 * self.margin + 8
-        self.top = float(hi[1]) if len(points) else 1.0
+        inner = self.width - 2 * self.margin
+        xy = problem.xy.reshape(-1, 2)
+        self.exact = not _floats_are_safe(problem)
+        if len(xy) == 0:
+            lo, hi = (0, 0), (1, 1)
+        elif self.exact:
+            points = [problem.exact_point(i) for i in range(len(xy))]
+            lo = (min(p[0] for p in points), min(p[1] for p in points))
+            hi = (max(p[0] for p in points), max(p[1] for p in points))
+        else:
+            lo, hi = tuple(xy.min(axis=0).tolist()), tuple(xy.max(axis=0).tolist())
+        number = Fraction if self.exact else float
+        span = (number(hi[0] - lo[0]), number(hi[1] - lo[1]))
+        extent = max(span) if max(span) > 0 else number(1)
+        self.lo, self.top = (number(lo[0]), number(lo[1])), number(hi[1])
+        self.scale = number(inner) / extent
+        self.height = int(round(float(span[1] * self.scale))) + 2 * self.margin + 8
+
+    def picture_points(self, problem):
+        """(N, 2) picture coordinates of every point of the problem."""
+        if not self.exact:
+            xy = problem.xy.reshape(-1, 2)
+            return np.column_stack([self.margin + (xy[:, 0] - self.lo[0]) * self.scale,
+                                    self.margin + 8 + (self.top - xy[:, 1]) * self.scale])
+        return np.array([(self.x(x), self.y(y)) for x, y in map(problem.exact_point, range(len(problem.xy)))],
+                        dtype=np.float64).reshape(-1, 2)
 
     def x(self, value):
-        return self.margin + (float(value) - float(self.lo[0])) * self.scale
+        """The picture x of a data x (exact or float)."""
+        if self.exact:
+            return self.margin + float((Fraction(value) - self.lo[0]) * self.scale)
+        return self.margin + (float(value) - self.lo[0]) * self.scale
 
     def y(self, value):
+        if self.exact:
+            return self.margin + 8 + float((self.top - Fraction(value)) * self.scale)
         return self.margin + 8 + (self.top - float(value)) * self.scale
 
     def point(self, p):
+        """Text of a data point (exact or float) in picture coordinates."""
         return f"{self.x(p[0]):.2f},{self.y(p[1]):.2f}"
+
+
+def picture_point(p):
+    """Text of a point already in picture coordinates."""
+    return f"{p[0]:.2f},{p[1]:.2f}"
+
+
+_SAFE = 2.0 ** 1000  # well inside the float range, so differences and scales do not overflow
+
+
+def _floats_are_safe(problem):
+    """Whether float arithmetic maps every point to the picture without overflow or underflow."""
+    if not problem.float_exact or len(problem.xy) == 0:
+        return problem.float_exact
+    xy = problem.xy.reshape(-1, 2)
+    span = float((xy.max(axis=0) - xy.min(axis=0)).max()) if np.abs(xy).max() < _SAFE else float("inf")
+    return span == 0 or 2.0 ** -900 < span < _SAFE
 
 
 def draw_triangles(frame, tri_xy, kind, width=1.0, opacity=1.0):
     fill, stroke, _ = STYLE[kind]
-    paths = " ".join("M" + " L".join(frame.point(p) for p in tri) + " Z" for tri in tri_xy)
+    paths = " ".join("M" + " L".join(picture_point(p) for p in tri) + " Z" for tri in tri_xy)
     return (f'<path d="{paths}" fill="{fill}" fill-opacity="{opacity}" stroke="{stroke}" '
             f'stroke-width="{width}" stroke-linejoin="round"/>')
 
 
 def draw_rings(frame, ring_paths):
     out = []
-    for k, ring in enumerate(ring_paths):
-        d = "M" + " L".join(frame.point(p) for p in ring) + " Z"
-        dash = "" if k == 0 else ' stroke-dasharray="5,3"'
+    for ring, outer in ring_paths:
+        d = "M" + " L".join(picture_point(p) for p in ring) + " Z"
+        dash = "" if outer else ' stroke-dasharray="5,3"'
         out.append(f'<path d="{d}" fill="none" stroke="#000" stroke-width="1.6"{dash}/>')
     return "\n".join(out)
 

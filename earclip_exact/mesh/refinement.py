@@ -107,7 +107,7 @@ def refine(triangulation):
     """
     points = triangulation.points
     return Triangulation(triangulation.vertices.copy(), refine_triangles(points, triangulation.triangles),
-                         list(points), triangulation.n_input)
+                         list(points), triangulation.n_input, triangulation.fill_rule)
 
 
 def insert_points(triangulation, points):
@@ -158,7 +158,7 @@ def insert_points(triangulation, points):
     triangles = refine_triangles(exact_points, mesh.triangles())
     rows = np.array([(to_float(x), to_float(y)) for x, y in new], dtype=np.float64).reshape(-1, 2)
     return Triangulation(np.vstack([triangulation.vertices, rows]), triangles,
-                         exact_points, triangulation.n_input)
+                         exact_points, triangulation.n_input, triangulation.fill_rule)
 
 
 def read_point(p, k):

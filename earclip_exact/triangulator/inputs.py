@@ -3,6 +3,11 @@
 A polygon is a list of rings (the first the outer boundary, the rest holes), a GeoJSON Polygon or
 MultiPolygon mapping, or any object with ``__geo_interface__``. Every coordinate must be a finite
 real; it is kept as the exact Python number it is (float, int or Fraction), never rounded.
+
+The number domain (the same in the validator, the renderer and the CLI): a coordinate is any
+finite real whose nearest float64 is finite, that is of magnitude below 2**1024 - 2**970 (the
+float64 range; every float qualifies). Larger ones (``10**400``) raise InputError naming the
+ring and vertex, so that ``Triangulation.vertices`` never holds an infinity.
 """
 import math
 import numbers
@@ -81,7 +86,7 @@ def _check_number(value, where):
             return value
         raise InputError(f"coordinate {value!r} is not finite", where)
     if kind is int:
-        return float(value) if -_FLOAT_INT <= value <= _FLOAT_INT else value
+        return float(value) if -_FLOAT_INT <= value <= _FLOAT_INT else _in_float_range(value, where)
     if kind is bool or isinstance(value, np.bool_) or not isinstance(value, numbers.Real):
         raise InputError(f"coordinate {value!r} is not a real number", where)
     if isinstance(value, numbers.Integral):
@@ -89,12 +94,30 @@ def _check_number(value, where):
     if isinstance(value, float):
         return _check_number(float(value), where)
     if isinstance(value, Fraction):
-        return value
+        return _in_float_range(value, where)
     try:
         numerator, denominator = value.as_integer_ratio()
     except (AttributeError, OverflowError, ValueError):
         raise InputError(f"coordinate {value!r} is not a finite real number", where) from None
-    return Fraction(int(numerator), int(denominator))
+    return _in_float_range(Fraction(int(numerator), int(denominator)), where)
+
+
+def _in_float_range(value, where):
+    """Return the exact value when its nearest float64 is finite; InputError otherwise."""
+    try:
+        float(value)
+    except OverflowError:
+        raise InputError(f"coordinate {_magnitude(value)} is beyond the float64 range (magnitude "
+                         "2**1024 or more after rounding); scale the input by a power of two, which "
+                         "is exact", where) from None
+    return value
+
+
+def _magnitude(value):
+    """A short text for an exact number too large for a float: its sign and power of ten."""
+    value = Fraction(value)
+    digits = len(str(abs(value.numerator) // value.denominator))
+    return f"{'-' if value < 0 else ''}~1e{digits - 1}"
 
 
 def _ring_from_array(array, where, dims):

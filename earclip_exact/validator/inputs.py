@@ -41,6 +41,11 @@ class Problem:
     first_row: np.ndarray       # (N,) int64: first input row of the point, -1 for new points
     rings: list                 # per ring: int64 array of point ids, closing repeat removed
     triangles: np.ndarray       # (m, 3) int64 point ids
+    outer: list = None          # per ring: True for the outer ring of its polygon (ring 0 if None)
+
+    def is_outer(self, k):
+        """Whether ring k is the outer ring of its polygon (the first ring of each polygon)."""
+        return k == 0 if self.outer is None else self.outer[k]
 
     def exact_point(self, i):
         """Point i as a pair of Fractions."""
@@ -129,18 +134,65 @@ def _read_number(value, where, i):
         exact = to_fraction(value)
     except PredicateInputError:
         raise InputError(f"coordinate {value!r} is NaN or infinite", f"{where}, vertex {i}") from None
-    if abs(exact) > 2.0 ** 1000:
-        raise InputError(f"coordinate {value!r} is too large (more than 2**1000)", f"{where}, vertex {i}")
+    try:
+        float(exact)
+    except OverflowError:  # the triangulator's rule: the nearest float64 must be finite
+        raise InputError(f"coordinate ~1e{len(str(abs(exact.numerator) // exact.denominator)) - 1} "
+                         "is beyond the float64 range (magnitude 2**1024 or more after rounding)",
+                         f"{where}, vertex {i}") from None
     return exact
 
 
 def read_rings(rings):
     """Return the rings as a list of Coordinates; raise InputError on anything that is not rings."""
-    if isinstance(rings, np.ndarray) and rings.ndim == 2:
-        rings = [rings]
-    if not isinstance(rings, (list, tuple, np.ndarray)):
-        raise InputError(f"expected a list of rings, got {type(rings).__name__}", "rings")
-    return [read_coordinates(ring, f"ring {k}") for k, ring in enumerate(rings)]
+    return read_polygons(rings)[0]
+
+
+def read_polygons(rings):
+    """Return (list of Coordinates, per ring True when it is its polygon's outer ring).
+
+    Rings are a list (ring 0 outer, the others holes), a GeoJSON Polygon or MultiPolygon mapping
+    (or a Feature holding one), or an object with ``__geo_interface__`` (a shapely geometry):
+    the first ring of each polygon is an outer ring, the others its holes.
+    """
+    polygons = _geojson_polygons(rings)
+    if polygons is None:
+        if isinstance(rings, np.ndarray) and rings.ndim == 2:
+            rings = [rings]
+        if not isinstance(rings, (list, tuple, np.ndarray)):
+            raise InputError(f"expected a list of rings, got {type(rings).__name__}", "rings")
+        coords = [read_coordinates(ring, f"ring {k}") for k, ring in enumerate(rings)]
+        return coords, [k == 0 for k in range(len(coords))]
+    coords, outer = [], []
+    for polygon in polygons:
+        if not isinstance(polygon, (list, tuple)):
+            raise InputError(f"a GeoJSON polygon must be a list of rings, got {type(polygon).__name__}",
+                             f"ring {len(coords)}")
+        for k, ring in enumerate(polygon):
+            where = f"ring {len(coords)}"
+            if not isinstance(ring, (list, tuple)) or not all(
+                    isinstance(p, (list, tuple)) and len(p) >= 2 for p in ring):
+                raise InputError("a GeoJSON ring must be a list of positions [x, y, ...]", where)
+            coords.append(read_coordinates([list(p[:2]) for p in ring], where))
+            outer.append(k == 0)
+    return coords, outer
+
+
+def _geojson_polygons(obj):
+    """The polygons of a GeoJSON-like object as lists of rings; None when it is not GeoJSON."""
+    if hasattr(obj, "__geo_interface__"):
+        obj = obj.__geo_interface__
+    if not isinstance(obj, dict):
+        return None
+    kind = obj.get("type")
+    if kind == "Feature":
+        return _geojson_polygons(obj.get("geometry"))
+    coordinates = obj.get("coordinates")
+    if kind == "Polygon":
+        return [list(coordinates or [])]
+    if kind == "MultiPolygon":
+        return [list(polygon) for polygon in coordinates or []]
+    raise InputError(f"GeoJSON geometry of type {kind!r}; expected Polygon or MultiPolygon", "rings")
 
 
 def read_triangles(triangles, n_vertices, where="triangles"):
@@ -149,7 +201,12 @@ def read_triangles(triangles, n_vertices, where="triangles"):
     Accepts (m, 3) indices, a flat index list of length 3m, or (m, 3, 2) coordinates.
     """
     if triangles is None:
-        return "indices", np.zeros((0, 3), dtype=np.int64)
+        raise InputError("no triangles given (None); pass [] for none", where)
+    if isinstance(triangles, (str, bytes, dict)) or not hasattr(triangles, "__len__"):
+        raise InputError(f"expected (m, 3) indices, a flat index list or (m, 3, 2) coordinates, "
+                         f"got {type(triangles).__name__}", where)
+    if not isinstance(triangles, np.ndarray) and _holds_a_bool(triangles):
+        raise InputError("triangle indices must be integers, got a boolean (True/False)", where)
     try:
         raw = np.asarray(triangles)
     except (ValueError, TypeError):
@@ -181,6 +238,18 @@ def read_triangles(triangles, n_vertices, where="triangles"):
     return "indices", raw.astype(np.int64)
 
 
+def _holds_a_bool(values):
+    """Whether a nested list holds a bool anywhere (numpy would silently read True as 1)."""
+    stack = [values]
+    while stack:
+        item = stack.pop()
+        if isinstance(item, (bool, np.bool_)):
+            return True
+        if isinstance(item, (list, tuple)):
+            stack.extend(item)
+    return False
+
+
 def _coordinate_triples(triangles, where):
     try:
         out = np.empty((len(triangles), 3, 2), dtype=object)
@@ -199,7 +268,7 @@ def _coordinate_triples(triangles, where):
 
 def build_problem(rings, triangles, vertices=None):
     """Read and number the whole input: see the module docstring."""
-    ring_coords = read_rings(rings)
+    ring_coords, outer = read_polygons(rings)
     sizes = [len(c.xy) for c in ring_coords]
     n_rows = sum(sizes)
     extra = None
@@ -234,7 +303,7 @@ def build_problem(rings, triangles, vertices=None):
         start += size
     tri_ids = row_ids[n_rows + tri] if extra is not None else row_ids[tri]
     return Problem(uxy, ufrac, ufrac is None, is_input, first_row, ring_ids,
-                   tri_ids.reshape(-1, 3))
+                   tri_ids.reshape(-1, 3), outer)
 
 
 def number_points(xy, exact):
@@ -268,4 +337,4 @@ def with_points(problem, points):
     fractions = None if exact_floats else [problem.exact_point(i) for i in range(len(problem.xy))] + new
     return Problem(xy, fractions, fractions is None, np.r_[problem.is_input, np.zeros(len(new), dtype=bool)],
                    np.r_[problem.first_row, np.full(len(new), -1, dtype=np.int64)], problem.rings,
-                   problem.triangles)
+                   problem.triangles, problem.outer)

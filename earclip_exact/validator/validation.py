@@ -261,20 +261,28 @@ def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=N
 
     Parameters
     ----------
-    rings : list of rings
-        Ring 0 is the outer boundary, the others holes; each ring a list of ``[x, y]`` or an
-        (n, 2) array, its closing point repeated or not. Coordinates: float, int or Fraction.
-    triangles : array_like
+    rings : list of rings, GeoJSON mapping, or object with ``__geo_interface__``
+        What ``triangulate`` takes: a list of rings (ring 0 is the outer boundary, the others
+        holes), each a list of ``[x, y]`` or an (n, 2) array, its closing point repeated or not;
+        or a GeoJSON Polygon or MultiPolygon (a Feature holding one, a shapely geometry), whose
+        polygons each have an outer ring first. Coordinates: any finite real (float, int,
+        Fraction) whose nearest float64 is finite, as for ``triangulate``.
+    triangles : array_like or Triangulation
         (m, 3) indices into the concatenated input vertices (ring by ring, as given, closing points
-        included when given), a flat earcut-style list of 3m indices, or (m, 3, 2) coordinates.
+        included when given), a flat earcut-style list of 3m indices, (m, 3, 2) coordinates, or
+        the ``Triangulation`` that ``triangulate`` returned: then its triangles, its exact
+        vertices (crossing points of a fill rule exactly, not rounded) and its fill rule are used.
     vertices : array_like, optional
         (k, 2) coordinates that the indices refer to instead; they are matched to input vertices by
-        exact equality, and the others are Steiner points.
+        exact equality, and the others are Steiner points. Rounded coordinates (``t.vertices``
+        of a fill-rule result) are judged as given, so the rounded mesh may be invalid where the
+        exact one is valid; ``check_rounded`` decides the rounded mesh.
     allow_steiner : bool
         When False, every triangle corner that is not an input vertex is a defect.
     fill_rule : {None, "evenodd", "nonzero", "positive", "negative", "abs_geq_two"}
-        None (the default) is the strict reading above. With a rule, the rings are taken as given
-        (not re-oriented, crossings allowed) and the region is {p : rule(w(p))}.
+        None (the default) is the strict reading above, or the rule of a ``Triangulation`` given
+        as ``triangles``. With a rule, the rings are taken as given (not re-oriented, crossings
+        allowed) and the region is {p : rule(w(p))}.
 
     Returns
     -------
@@ -283,8 +291,9 @@ def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=N
     Raises
     ------
     InputError
-        On NaN or infinite coordinates, ragged or wrongly shaped input, indices out of range or not
-        integers.
+        On NaN or infinite coordinates (or beyond the float64 range), ragged or wrongly shaped
+        input, indices out of range or not integers (booleans included), triangles of None, an
+        ``allow_steiner`` that is not a bool, an unknown fill rule.
 
     Examples
     --------
@@ -297,12 +306,32 @@ def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=N
     >>> validate(square, [[0, 2, 1], [0, 2, 3]]).defects[0].kind
     'clockwise_triangle'
     """
+    if allow_steiner is not True and allow_steiner is not False:
+        raise InputError(f"allow_steiner must be True or False, got {allow_steiner!r}", "allow_steiner")
     if fill_rule is not None:
-        if fill_rule not in FILL_RULES or not isinstance(fill_rule, str):
+        if not isinstance(fill_rule, str) or fill_rule not in FILL_RULES:
             raise InputError(f"unknown fill rule {fill_rule!r}; expected one of {', '.join(FILL_RULES)}",
                              "fill_rule")
+    triangles, vertices, fill_rule = unpack_triangulation(triangles, vertices, fill_rule)
     problem = build_problem(rings, triangles, vertices)
     return Validation(problem, allow_steiner, fill_rule).run()
+
+
+def unpack_triangulation(triangles, vertices, fill_rule):
+    """(triangles, vertices, fill_rule) of a ``Triangulation`` given as ``triangles``; else as given.
+
+    Read by its attributes (``triangles``, ``exact_vertices`` or the cheaper ``points``, and
+    ``fill_rule``), so the validator needs nothing from the triangulator's modules.
+    """
+    if not (hasattr(triangles, "triangles") and hasattr(triangles, "exact_vertices")):
+        return triangles, vertices, fill_rule
+    if vertices is not None:
+        raise InputError("a Triangulation brings its own vertices; do not pass `vertices` with it",
+                         "vertices")
+    exact = getattr(triangles, "points", None)
+    exact = triangles.exact_vertices if exact is None else exact
+    rule = fill_rule if fill_rule is not None else getattr(triangles, "fill_rule", None)
+    return triangles.triangles, list(exact), rule
 
 
 class Validation:
@@ -319,7 +348,7 @@ class Validation:
             p = self.problem
             # a ring of zero signed area has no orientation: it is taken as given (a degenerate
             # one cancels on its own; a figure eight with lobes of equal area does not)
-            orientations = [1 if sign == 0 else sign * (1 if k == 0 else -1)
+            orientations = [1 if sign == 0 else sign * (1 if p.is_outer(k) else -1)
                             for k, sign in enumerate(ring_orientations(p, p.rings))]
             self.boundary = oriented_boundary_edges(p.rings, orientations)
         else:
