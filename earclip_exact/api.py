@@ -23,7 +23,9 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None, **unknown):
         A list of rings, each a sequence of ``(x, y)`` or an (n, 2) array; the first ring is the
         outer boundary and the rest are holes (orientation does not matter; the closing point may
         be repeated). Or a GeoJSON Polygon or MultiPolygon (a shapely geometry, for instance).
-        Coordinates are finite reals: float, int, numpy scalars or ``fractions.Fraction``.
+        Coordinates are finite reals: float, int, numpy scalars or ``fractions.Fraction``, of
+        magnitude within the float64 range (their nearest float64 finite); larger ones raise
+        InputError naming the ring and vertex. The same domain holds for ``validate``.
     fill_rule : {None, "evenodd", "nonzero", "positive", "negative", "abs_geq_two"}
         None is the strict rule: outer rings are turned counter-clockwise, holes clockwise, and the
         winding number w of the rings must be 0 or 1 everywhere; the region is {w = 1}. With a
@@ -43,10 +45,11 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None, **unknown):
         ``triangles`` index ``vertices``, whose first rows are the input vertices in input order.
         Every triangle is counter-clockwise with positive area; the triangles tile the region
         exactly; every input vertex on the region's boundary is a corner of the triangles there.
-        ``vertices`` are float64: input coordinates that are not floats are rounded there (beyond
-        the float range, to +-inf), and fill-rule crossing points are new rows rounded to the
-        nearest float64; ``exact_vertices`` holds every vertex exactly, and
-        ``earclip_exact.check_rounded`` decides whether the rounded mesh is still valid.
+        ``vertices`` are float64, never infinite: input coordinates that are not floats are
+        rounded to the nearest float64 there (two distinct exact inputs may share a value), and
+        fill-rule crossing points are new rows rounded likewise; ``exact_vertices`` holds every
+        vertex exactly, and ``earclip_exact.check_rounded`` decides whether the rounded mesh is
+        still valid.
         Input vertices not on the boundary (spike tips, points of zero-area rings, the second of
         two equal points) are not used.
 
@@ -203,8 +206,8 @@ def _project_planar(rings):
 
     The kept pair is the cyclic one ((y, z), (z, x) or (x, y)), seen from the positive side of
     the dropped axis, so that dim=3 input in the plane z = 0 gives exactly what dim=2 gives.
-    Every vertex must lie exactly in the plane of the outer ring; InputError names the first
-    that does not.
+    Every vertex must lie exactly in the plane of the outer ring (through its first three
+    vertices that are not collinear); InputError names the first that does not.
     """
     exact = _exact_xyz(rings)
     outer = exact[0] if exact else []
@@ -214,12 +217,13 @@ def _project_planar(rings):
         normal[0] += (a[1] - b[1]) * (a[2] + b[2])
         normal[1] += (a[2] - b[2]) * (a[0] + b[0])
         normal[2] += (a[0] - b[0]) * (a[1] + b[1])
-    if any(normal):
-        origin = outer[0]
+    plane = _plane_of(outer)
+    if plane is not None:
+        origin, plane_normal = plane
         index = 0
         for ring in exact:
             for p in ring:
-                if sum(n * (c - o) for n, c, o in zip(normal, p, origin)) != 0:
+                if sum(n * (c - o) for n, c, o in zip(plane_normal, p, origin)) != 0:
                     raise InputError(
                         f"{_format_xyz(p)} is not in the plane of the outer ring (exactly); "
                         "earcut with dim >= 3 takes planar polygons only: project nearly planar "
@@ -228,6 +232,24 @@ def _project_planar(rings):
     drop = max(range(3), key=lambda k: (abs(normal[k]), k == 2))
     keep = {0: (1, 2), 1: (2, 0), 2: (0, 1)}[drop]  # cyclic order: seen from +axis, turns are kept
     return [[(p[keep[0]], p[keep[1]]) for p in ring] for ring in rings]
+
+
+def _plane_of(ring):
+    """(point, normal) of the plane through the first three non-collinear vertices; None if there are none."""
+    if not ring:
+        return None
+    a = ring[0]
+    for i, b in enumerate(ring):
+        if b == a:
+            continue
+        u = [q - p for p, q in zip(a, b)]
+        for c in ring[i + 1:]:
+            v = [q - p for p, q in zip(a, c)]
+            normal = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+            if any(normal):
+                return a, normal
+        return None
+    return None
 
 
 def _format_xyz(p):
