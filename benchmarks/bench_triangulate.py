@@ -7,6 +7,7 @@ pure-Python earcut-py port and mapbox_earcut (C++), and their ratios; then rando
 of 10^3, 10^4, 10^5 vertices and a square with 10^3 square holes, with the log-log slope.
 Ratios are the figures to read: the machine is shared and absolute times drift.
 """
+import argparse
 import math
 import sys
 import time
@@ -84,8 +85,11 @@ def series(label, make, sizes, repeat=3):
         print(f"  log-log slope {math.log(t1 / t0) / math.log(n1 / n0):.2f}")
 
 
-def main(argv):
-    quick = "--quick" in argv
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true",
+                        help="stars to 10^4 and 10^2 holes only (the full run adds 10^5 stars, 10^3 holes)")
+    quick = parser.parse_args(argv).quick
     t0 = time.perf_counter()
     fixture_table()
     series("random star polygons", star_polygon, [1000, 10000] if quick else [1000, 10000, 100000])

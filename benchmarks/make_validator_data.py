@@ -31,7 +31,17 @@ def to_input_indices(rings, result):
     return mapping[triangles]
 
 
-def main():
+def main(argv=None):
+    import argparse
+    import importlib.util
+    argparse.ArgumentParser(description=__doc__.splitlines()[0] + " Overwrites tests/data/validator/; "
+                            "needs mapbox_earcut, triangle and manifold3d (pip install -e '.[peers]')."
+                            ).parse_args(argv)
+    missing = [m for m in ("mapbox_earcut", "triangle", "manifold3d") if importlib.util.find_spec(m) is None]
+    if missing:
+        print(f"make_validator_data: {', '.join(missing)} not installed (pip install -e '.[peers]'); "
+              "nothing written", file=sys.stderr)
+        return 2
     from earclip_exact.peers.compare import run_manifold3d, run_mapbox_earcut, run_triangle
     from earclip_exact import validate
     os.makedirs(OUT, exist_ok=True)
@@ -58,8 +68,9 @@ def main():
             json.dump(document, handle, separators=(",", ":"))
             handle.write("\n")
     print(json.dumps(summary, indent=1))
+    return 0
 
 
 if __name__ == "__main__":
     sys.path.insert(0, os.path.join(HERE, ".."))
-    main()
+    sys.exit(main())

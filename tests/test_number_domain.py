@@ -10,7 +10,7 @@ import pytest
 
 from earclip_exact import InputError, triangulate, validate
 from earclip_exact.cli import main
-from earclip_exact.render import render_svg
+from earclip_exact.io.render import render_svg
 
 ROOT = Path(__file__).resolve().parent.parent
 MAX_EXACT = 2 ** 1024 - 2 ** 971   # the largest float64, as an integer: accepted

@@ -6,12 +6,21 @@ from importlib import resources
 from predicates import orient2d
 
 
+EXIT_CODES = """exit codes:
+  0  the demo ran and its triangulation is valid and conforming
+  1  the validator rejected the demo's triangulation (a bug: please report it)
+  2  the SVG file cannot be written"""
+
+
 def add_parser(subparsers):
+    import argparse
     p = subparsers.add_parser("demo", help="show exact predicates and an exact triangulation",
+                              formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXIT_CODES,
                               description="Compare a naive float orientation test with the exact "
                                           "one, then triangulate, validate and draw an embedded "
                                           "polygon with holes and degeneracies.")
-    p.add_argument("-o", "--svg", default="earclip-demo.svg", help="where to draw the result")
+    p.add_argument("-o", "--svg", default="earclip-demo.svg", metavar="FILE",
+                   help="where to draw the result (default earclip-demo.svg in the current directory)")
     p.set_defaults(run=run)
     return p
 

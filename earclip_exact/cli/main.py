@@ -10,14 +10,25 @@ import sys
 
 from ..errors import EarclipError, InvalidPolygonError, TriangulationDefectError
 
-COMMANDS = ("demo", "triangulate", "validate", "render")
+COMMANDS = ("demo", "triangulate", "validate", "render", "compare", "fuzz")
+DELEGATED = ("compare", "fuzz")  # commands with their own command line, handed their arguments
+EXIT_CODES = """exit codes:
+  0  success, or a valid triangulation
+  1  a rejected polygon (not well formed, with an exact witness) or an invalid triangulation
+  2  unusable input or usage: unreadable or malformed files, NaN, infinity, coordinates beyond
+     the float64 range, unknown options
+  3  an internal error: a bug, please report it with the input
+
+Each command's --help lists its options and its own exit codes. '-' reads standard input."""
 
 
 def build_parser():
     """The argument parser with one sub-parser per command module."""
+    from .. import __version__
     parser = argparse.ArgumentParser(
-        prog="earclip-exact",
+        prog="earclip-exact", formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXIT_CODES,
         description="Exact polygon triangulation, validation and rendering.")
+    parser.add_argument("--version", action="version", version=f"earclip-exact {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
         importlib.import_module(f"earclip_exact.cli.{name}").add_parser(sub)
@@ -26,6 +37,9 @@ def build_parser():
 
 def main(argv=None):
     """Run the CLI on `argv` (default: ``sys.argv[1:]``) and return the exit code."""
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv and argv[0] in DELEGATED:
+        return importlib.import_module(f"earclip_exact.cli.{argv[0]}").run_delegated(argv[1:])
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

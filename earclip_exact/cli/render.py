@@ -5,18 +5,32 @@ The triangles are validated first, and their defects are highlighted with a lege
 from ..errors import InputError
 
 
+EXIT_CODES = """exit codes:
+  0  the picture was written (whether the triangles are valid or not: the picture says)
+  2  unusable input or usage: unreadable file, not JSON, NaN, infinity, coordinates beyond the
+     float64 range, indices out of range, a width below 50, an unwritable output
+  3  an internal error (a bug: please report it with the input)"""
+
+
 def add_parser(subparsers):
+    import argparse
+    from .validate import FILL_RULES
     p = subparsers.add_parser(
         "render", help="draw a polygon and triangles as SVG, defects highlighted",
-        description="Draw the rings (and the triangles, validated exactly, with overlaps, gaps, "
-                    "clockwise and zero-area triangles and T-junctions highlighted) as SVG.")
-    p.add_argument("polygon", help="rings JSON or GeoJSON Polygon; '-' for stdin")
-    p.add_argument("triangles", nargs="?", help="triangles JSON, any form 'validate' accepts")
-    p.add_argument("-o", "--output", required=True, help="the SVG file to write ('-' for stdout)")
-    p.add_argument("--width", type=int, default=800, help="picture width in pixels (default 800)")
-    p.add_argument("--title", help="a caption (default: the file names)")
-    p.add_argument("--fill-rule", choices=("evenodd", "nonzero", "positive", "negative", "abs_geq_two"),
-                   help="take the rings as given and validate against the region this rule fills")
+        formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXIT_CODES,
+        description="Draw the rings (outer rings solid, holes dashed) and the triangles, validated "
+                    "exactly, with overlaps, gaps, clockwise and zero-area triangles, T-junctions "
+                    "and Steiner points highlighted and counted in a legend, as SVG.")
+    p.add_argument("polygon", help="the polygon: earcut's rings JSON or a GeoJSON Polygon or "
+                                   "MultiPolygon; '-' reads standard input")
+    p.add_argument("triangles", nargs="?", help="the triangles, in any form 'validate' accepts "
+                                                "(omit it to draw the rings alone)")
+    p.add_argument("-o", "--output", required=True, help="the SVG file to write ('-' for standard output)")
+    p.add_argument("--width", type=int, default=800, help="picture width in pixels, at least 50 (default 800)")
+    p.add_argument("--title", help="a caption drawn at the top (default: the file names)")
+    p.add_argument("--fill-rule", choices=FILL_RULES,
+                   help="validate against the region this rule fills, the rings taken as given "
+                        "(default: the triangles file's 'fill_rule', else the strict rule)")
     p.set_defaults(run=run)
     return p
 

@@ -7,19 +7,37 @@ from ..api import FILL_RULES
 from ..io.formats import polygon_from_json, read_json, write_json
 
 
+EXIT_CODES = """exit codes:
+  0  triangulated and written
+  1  the polygon is rejected: not well formed under the strict rule (the message gives an exact
+     witness point and its winding number; try --fill-rule)
+  2  unusable input or usage: unreadable file, not JSON, NaN, infinity, coordinates beyond the
+     float64 range, wrong shapes, an unwritable output
+  3  an internal error (a bug: please report it with the input)"""
+
+
 def add_parser(subparsers):
+    import argparse
     p = subparsers.add_parser(
         "triangulate", help="triangulate a polygon file (earcut rings JSON or GeoJSON)",
+        formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXIT_CODES,
         description="Triangulate a polygon exactly. Writes {'vertices': [[x, y], ...], "
-                    "'triangles': [[i, j, k], ...]}; exit 1 if the polygon is rejected.")
-    p.add_argument("input", help="rings JSON (list of rings of [x, y]) or GeoJSON; '-' for stdin")
-    p.add_argument("-o", "--output", default="-", help="where to write the triangles (default stdout)")
-    p.add_argument("--svg", help="also draw the result to this SVG file")
+                    "'triangles': [[i, j, k], ...]} (and 'exact_new_vertices', 'fill_rule' for a "
+                    "fill rule); the first vertices are the input vertices in input order. Progress "
+                    "and timing go to standard error.")
+    p.add_argument("input", help="the polygon: earcut's rings JSON (a list of rings of [x, y], ring 0 "
+                                 "outer, the others holes) or a GeoJSON Polygon, MultiPolygon, Feature "
+                                 "or one-feature FeatureCollection; '-' reads standard input")
+    p.add_argument("-o", "--output", default="-", help="where to write the triangles JSON (default '-', standard output)")
+    p.add_argument("--svg", metavar="FILE", help="also draw the result, validated, to this SVG file")
     p.add_argument("--fill-rule", choices=FILL_RULES,
-                   help="take the rings as given and fill by this rule (crossings allowed)")
-    p.add_argument("--refine", action="store_true", help="flip to the constrained Delaunay triangulation")
+                   help="take the rings as given, not re-oriented, crossings allowed, and fill the points "
+                        "whose winding number the rule accepts (default: the strict rule, w in {0, 1})")
+    p.add_argument("--refine", action="store_true",
+                   help="flip to the constrained Delaunay triangulation (same vertices, same triangle count)")
     p.add_argument("--stats", action="store_true",
-                   help="print triangle quality (angles, aspect ratios) before and after refinement")
+                   help="print triangle quality (angles, aspect ratios, edge length) before and after "
+                        "refinement to standard error")
     p.set_defaults(run=run)
     return p
 

@@ -13,23 +13,36 @@ from ..io.formats import polygon_from_json, read_json
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 
+EXIT_CODES = """exit codes:
+  0  valid: the triangles tile the region exactly (the report says whether they also conform)
+  1  invalid: the report lists the defects (overlaps, gaps, clockwise triangles, ill-formed input...)
+  2  unusable input or usage: unreadable file, not JSON, NaN, infinity, coordinates beyond the
+     float64 range, indices out of range or not integers
+  3  an internal error (a bug: please report it with the input)"""
+
+
 def add_parser(subparsers):
+    import argparse
     p = subparsers.add_parser(
         "validate", help="decide exactly whether triangles tile a polygon",
-        description="Exactly validate a triangulation. POLYGON.json: earcut rings (list of rings of "
-                    "[x, y]) or a GeoJSON Polygon. TRIANGLES.json: (m, 3) indices into the "
-                    "concatenated input vertices, a flat index list, (m, 3, 2) coordinates, or "
-                    "{'vertices': ..., 'triangles': ...} as written by 'earclip-exact triangulate'. "
-                    "Exit 0 valid, 1 invalid, 2 unreadable input.")
-    p.add_argument("polygon", help="rings JSON or GeoJSON Polygon; '-' for stdin")
-    p.add_argument("triangles", help="triangles JSON; '-' for stdin")
-    p.add_argument("--json", action="store_true", help="print the full report as JSON")
+        formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXIT_CODES,
+        description="Exactly validate a triangulation: every triangle counter-clockwise, no "
+                    "overlap, no gap, nothing outside the region; conforming when there is also no "
+                    "T-junction and every input vertex on the boundary is a corner.")
+    p.add_argument("polygon", help="the polygon: earcut's rings JSON (a list of rings of [x, y]) or a "
+                                   "GeoJSON Polygon or MultiPolygon; '-' reads standard input")
+    p.add_argument("triangles", help="the triangles: (m, 3) indices into the concatenated input "
+                                     "vertices, a flat index list, (m, 3, 2) coordinates, or the "
+                                     "document 'earclip-exact triangulate' writes; '-' reads standard input")
+    p.add_argument("--json", action="store_true",
+                   help="print the full report as JSON (exact numbers as strings) instead of text")
     p.add_argument("--no-steiner", action="store_true",
                    help="count triangle corners that are not input vertices as defects")
     p.add_argument("--max-defects", type=non_negative_int, default=20, metavar="N",
                    help="how many defects to list in the text report (default 20; 0 lists none)")
     p.add_argument("--fill-rule", choices=FILL_RULES,
-                   help="take the rings as given and validate against the region this rule fills")
+                   help="take the rings as given and validate against the region this rule fills "
+                        "(default: the triangles file's 'fill_rule', else the strict rule)")
     p.set_defaults(run=run)
     return p
 

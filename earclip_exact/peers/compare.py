@@ -146,8 +146,28 @@ def installed_peers():
     return found
 
 
-def run_peer(peer, paths, timeout=TIMEOUT):
+class Progress:
+    """Progress of the comparison on standard error: a live line on a terminal, else a line every few seconds."""
+
+    def __init__(self, stream=None, every=5.0):
+        self.stream = sys.stderr if stream is None else stream
+        self.every = every
+        self.live = self.stream.isatty()
+        self.last = 0.0
+
+    def update(self, peer, done, total, started, force=False):
+        now = time.monotonic()
+        if not (force or self.live or now - self.last >= self.every):
+            return
+        self.last = now
+        line = f"compare: {peer}: {done}/{total} fixtures, {now - started:.0f} s"
+        self.stream.write(("\r" + line + " " * 4 + ("\n" if force else "")) if self.live else line + "\n")
+        self.stream.flush()
+
+
+def run_peer(peer, paths, timeout=TIMEOUT, progress=None):
     """Results of one peer on every path: a dict path -> result dict (status ok/error/crash/timeout)."""
+    started = time.monotonic()
     results, todo = {}, list(paths)
     while todo:
         proc = subprocess.Popen([sys.executable, "-m", "earclip_exact.peers.compare", "--worker", peer] + todo,
@@ -169,7 +189,11 @@ def run_peer(peer, paths, timeout=TIMEOUT):
             result = json.loads(line)
             results[result["path"]] = result
             todo.remove(result["path"])
+            if progress is not None:
+                progress.update(peer, len(results), len(paths), started)
         proc.wait()
+    if progress is not None:
+        progress.update(peer, len(results), len(paths), started, force=True)
     return results
 
 
@@ -201,8 +225,13 @@ def counter_clockwise(tri):
     return tri[::-1] if orient2d(*tri) < 0 else tri
 
 
-def compare(folder, peers=None, timeout=TIMEOUT, verbose=False, out=sys.stdout):
-    """Run the peers on the rings files of `folder`; print the table; return the summary dict."""
+def compare(folder, peers=None, timeout=TIMEOUT, verbose=False, out=None, progress=None):
+    """Run the peers on the rings files of `folder`; print the table; return the summary dict.
+
+    ``progress`` (a ``Progress``, default: none) reports each peer's advance on standard error;
+    the table goes to ``out`` (standard output by default).
+    """
+    out = sys.stdout if out is None else out
     paths = sorted(os.path.join(folder, name) for name in os.listdir(folder)
                    if name.endswith(".json") and name != "expected.json")
     fixtures = {}
@@ -211,7 +240,7 @@ def compare(folder, peers=None, timeout=TIMEOUT, verbose=False, out=sys.stdout):
             fixtures[path] = json.load(handle)
     summary = {}
     for peer in peers or installed_peers():
-        results = run_peer(peer, paths, timeout)
+        results = run_peer(peer, paths, timeout, progress)
         row = {"fixtures": len(paths), "valid": 0, "conforming": 0, "invalid": 0, "error": 0,
                "crash": 0, "timeout": 0, "unreadable": 0, "kinds": {}, "seconds": 0.0}
         for path in paths:
@@ -235,8 +264,9 @@ def compare(folder, peers=None, timeout=TIMEOUT, verbose=False, out=sys.stdout):
     return summary
 
 
-def print_table(summary, out=sys.stdout):
-    """The peer table, in Markdown."""
+def print_table(summary, out=None):
+    """The peer table, in Markdown (to standard output by default)."""
+    out = sys.stdout if out is None else out
     print("| peer | fixtures | valid | conforming | invalid | peer error | crash/timeout | defects: results (count) |",
           file=out)
     print("|---|---|---|---|---|---|---|---|", file=out)
@@ -246,22 +276,51 @@ def print_table(summary, out=sys.stdout):
               f"{row['error'] + row['unreadable']} | {row['crash'] + row['timeout']} | {kinds or '-'} |", file=out)
 
 
+EXIT_CODES = ("exit codes: 0 the table was printed (whatever the peers got wrong), 2 usage error: "
+              "not a folder, no rings files in it, or no peer installed")
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="python -m earclip_exact.peers.compare",
-                                     description="Validate the installed peer triangulators on a folder of rings files.")
-    parser.add_argument("folder", nargs="?", help="folder of rings JSON files (earcut's fixtures format)")
-    parser.add_argument("--peer", action="append", choices=PEERS, help="only this peer (repeatable)")
-    parser.add_argument("--timeout", type=float, default=TIMEOUT, help="seconds per peer call (default 60)")
+    """Run the comparison command line; return the exit code."""
+    parser = argparse.ArgumentParser(
+        prog="python -m earclip_exact.peers.compare", epilog=EXIT_CODES,
+        description="Run every installed peer triangulator (" + ", ".join(PEERS) + ") on a folder of "
+                    "rings files, each peer in a worker process (a crash or a hang is recorded), "
+                    "validate every result exactly and print a Markdown table per peer. The peers "
+                    "come from the peers extra: pip install 'earclip-exact[peers]'. Progress goes "
+                    "to standard error.")
+    parser.add_argument("folder", nargs="?",
+                        help="folder of rings JSON files (earcut's fixtures format: a list of rings of [x, y]), "
+                             "e.g. tests/data/earcut")
+    parser.add_argument("--peer", action="append", choices=PEERS,
+                        help="only this peer (repeatable; default: every installed one)")
+    parser.add_argument("--timeout", type=float, default=TIMEOUT,
+                        help=f"seconds one peer call may take before it is recorded as a timeout (default {TIMEOUT:g})")
     parser.add_argument("--verbose", "-v", action="store_true", help="one line per peer and fixture")
     parser.add_argument("--worker", nargs="+", help=argparse.SUPPRESS)
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as stop:
+        return 0 if stop.code in (0, None) else 2
     if args.worker:
         worker(args.worker[0], args.worker[1:])
         return 0
     if not args.folder or not os.path.isdir(args.folder):
         print(f"compare: {args.folder!r} is not a folder", file=sys.stderr)
         return 2
-    compare(args.folder, args.peer, args.timeout, args.verbose)
+    if not any(name.endswith(".json") and name != "expected.json" for name in os.listdir(args.folder)):
+        print(f"compare: no rings .json files in {args.folder!r}", file=sys.stderr)
+        return 2
+    installed = installed_peers()
+    missing = [peer for peer in args.peer or () if peer not in installed]
+    if missing or not installed:
+        what = (f"{', '.join(missing)} not installed" if missing else
+                f"no peer installed (looked for {', '.join(PEERS)})")
+        print(f"compare: {what}: pip install 'earclip-exact[peers]'", file=sys.stderr)
+        return 2
+    peers = args.peer or installed
+    print(f"compare: {', '.join(peers)} on {args.folder}", file=sys.stderr)
+    compare(args.folder, peers, args.timeout, args.verbose, progress=Progress())
     return 0
 
 
