@@ -181,7 +181,7 @@ def test_unknown_options_raise():
         triangulate([SQUARE], fill_rule="winding")
     with pytest.raises(InputError):
         triangulate([SQUARE], refine="yes")
-    with pytest.raises(TypeError):
+    with pytest.raises(InputError, match="unknown option 'tolerance'"):  # as the README promises
         triangulate([SQUARE], tolerance=1e-9)
 
 
