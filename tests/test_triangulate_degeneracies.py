@@ -219,7 +219,9 @@ def test_huge_and_thin_inputs_raise_typed_errors():
     thin = [(0, 0), (1e10, 0), (1e10, 1e-300), (0, 1e-300)]
     with pytest.raises(InvalidPolygonError):
         triangulate({"type": "MultiPolygon", "coordinates": [[thin], [thin]]})
-    big = 10 ** 400
+    with pytest.raises(InputError, match="beyond the float64 range"):   # the one number domain
+        triangulate([[(0, 0), (10 ** 400, 0), (0, 1)]])
+    big = 2 ** 1000  # exact integers beyond 2**53, still within the float64 range
     with pytest.raises(InvalidPolygonError) as caught:
         triangulate([[(0, 0), (4 * big, 4 * big), (4 * big, 0), (0, 4 * big)]])
     assert "inf" in str(caught.value) or "e+" in str(caught.value)
