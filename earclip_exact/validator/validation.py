@@ -2,9 +2,9 @@
 
 The region
 ----------
-Orient ring 0 (the outer ring) counter-clockwise and every other ring (a hole) clockwise, by the
-sign of its exact signed area; a ring of zero signed area has no orientation and is taken as
-given. Let B be the 1-chain of these directed edges and w(p) its winding number at a point p on
+Orient ring 0 (the outer ring; in a GeoJSON MultiPolygon, the first ring of each polygon)
+counter-clockwise and every other ring (a hole) clockwise, by the sign of its exact signed area;
+a ring of zero signed area has no orientation and is taken as given. Let B be the 1-chain of these directed edges and w(p) its winding number at a point p on
 no edge. The polygon is well
 formed when w is 0 or 1 everywhere; the region is {w = 1}.
 
