@@ -131,7 +131,7 @@ def _ring_from_array(array, where, dims):
         bad = ~np.isfinite(values).all(axis=1)
         if bad.any():
             row = int(np.flatnonzero(bad)[0])
-            raise InputError(f"vertex {row} has a coordinate that is not finite: {array[row].tolist()}", where)
+            raise InputError(f"a coordinate is not finite: {array[row].tolist()}", f"{where}, vertex {row}")
         return values
     if array.dtype.kind in "iu":
         return ([_check_number(v, where) for v in array[:, 0].tolist()],
@@ -189,7 +189,8 @@ def _read_ring(ring, where, dims):
         bad = ~np.isfinite(array).all(axis=1)
         if bad.any():
             row = int(np.flatnonzero(bad)[0])
-            raise InputError(f"vertex {row} has a coordinate that is not finite: {ring[row]!r}", where)
+            value = next(v for v in ring[row] if not np.isfinite(v))
+            raise InputError(f"coordinate {value!r} is not finite", f"{where}, vertex {row}")
         return array
     return _ring_from_sequence(ring, where, dims)
 
