@@ -21,6 +21,7 @@ _EXPORTS = {
 }
 
 __all__ = sorted(_EXPORTS)
+__version__ = "0.1.0"
 
 if TYPE_CHECKING:  # what type checkers see (re-exported "as" themselves); at run time, lazy
     # flake8: the names are used by importers of the package, not here.

@@ -20,7 +20,7 @@ FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine: bool = False,
                 points: Iterable[tuple[Coordinate, Coordinate]] | None = None,
-                method: Method | None = None) -> Triangulation:
+                method: Method | None = None, **unknown: Any) -> Triangulation:
     """Triangulate a polygon with holes exactly.
 
     Parameters
@@ -29,7 +29,9 @@ def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine
         A list of rings, each a sequence of ``(x, y)`` or an (n, 2) array; the first ring is the
         outer boundary and the rest are holes (orientation does not matter; the closing point may
         be repeated). Or a GeoJSON Polygon or MultiPolygon (a shapely geometry, for instance).
-        Coordinates are finite reals: float, int, numpy scalars or ``fractions.Fraction``.
+        Coordinates are finite reals: float, int, numpy scalars or ``fractions.Fraction``, of
+        magnitude within the float64 range (their nearest float64 finite); larger ones raise
+        InputError naming the ring and vertex. The same domain holds for ``validate``.
     fill_rule : {None, "evenodd", "nonzero", "positive", "negative", "abs_geq_two"}
         None is the strict rule: outer rings are turned counter-clockwise, holes clockwise, and the
         winding number w of the rings must be 0 or 1 everywhere; the region is {w = 1}. With a
@@ -55,17 +57,19 @@ def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine
         ``triangles`` index ``vertices``, whose first rows are the input vertices in input order.
         Every triangle is counter-clockwise with positive area; the triangles tile the region
         exactly; every input vertex on the region's boundary is a corner of the triangles there.
-        ``vertices`` are float64: input coordinates that are not floats are rounded there (beyond
-        the float range, to +-inf), and fill-rule crossing points are new rows rounded to the
-        nearest float64; ``exact_vertices`` holds every vertex exactly, and
-        ``earclip_exact.check_rounded`` decides whether the rounded mesh is still valid.
+        ``vertices`` are float64, never infinite: input coordinates that are not floats are
+        rounded to the nearest float64 there (two distinct exact inputs may share a value), and
+        fill-rule crossing points are new rows rounded likewise; ``exact_vertices`` holds every
+        vertex exactly, and ``earclip_exact.check_rounded`` decides whether the rounded mesh is
+        still valid.
         Input vertices not on the boundary (spike tips, points of zero-area rings, the second of
         two equal points) are not used.
 
     Raises
     ------
     InputError
-        Unusable input: not numbers, NaN or infinity, wrong shapes, an unknown option.
+        Unusable input: not numbers, NaN or infinity, wrong shapes, an unknown option (an
+        unknown keyword argument included).
     InvalidPolygonError
         Under the strict rule, the winding number is outside {0, 1} somewhere; the error carries
         an exact ``witness`` point and its ``winding`` number.
@@ -81,7 +85,8 @@ def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine
     >>> triangulate([[(0, 0), (4, 0), (4, 4), (0, 4)], [(1, 1), (1, 2), (2, 2)]]).triangles.shape
     (7, 3)
     """
-    _check_options(fill_rule, refine)
+    _check_options(fill_rule, refine, unknown, "triangulate",
+                   ("fill_rule", "refine", "points", "method"))
     method = _check_method(method)
     polygon = read_polygon(rings)
     if fill_rule is None:
@@ -89,6 +94,7 @@ def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine
     else:
         from .triangulator.fillrule import build_fill_boundary
         result = _finish(polygon, build_fill_boundary(polygon, fill_rule), method)
+        result.fill_rule = fill_rule
     extra = None if points is None else list(points)
     if extra:
         from .mesh.refinement import insert_points
@@ -101,7 +107,7 @@ def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine
 
 
 def triangulate_rings(rings: PolygonLike, fill_rule: FillRule = "nonzero", *,
-                      refine: bool = False) -> Triangulation:
+                      refine: bool = False, **unknown: Any) -> Triangulation:
     """Triangulate a set of rings with no outer/hole roles, under a fill rule.
 
     Rings may come in any order and orientation and may cross each other or themselves (font
@@ -115,12 +121,17 @@ def triangulate_rings(rings: PolygonLike, fill_rule: FillRule = "nonzero", *,
     Triangulation
         As for ``triangulate``; crossing points are new vertices after the input ones.
     """
+    _check_options(fill_rule, refine, unknown, "triangulate_rings", ("fill_rule", "refine"))
     if fill_rule is None:
         raise InputError(f"triangulate_rings needs a fill rule, one of {FILL_RULES}")
     return triangulate(rings, fill_rule=fill_rule, refine=refine)
 
 
-def _check_options(fill_rule: object, refine: object) -> None:
+def _check_options(fill_rule: object, refine: object, unknown: dict[str, Any] | None = None,
+                   function: str = "triangulate", known: tuple[str, ...] = ()) -> None:
+    if unknown:
+        raise InputError(f"unknown option{'s' if len(unknown) > 1 else ''} "
+                         f"{', '.join(map(repr, sorted(unknown)))}; {function} takes {', '.join(known)}")
     if fill_rule is not None and fill_rule not in FILL_RULES:
         raise InputError(f"unknown fill_rule {fill_rule!r}; expected None or one of {FILL_RULES}")
     if refine is not False and refine is not True:

@@ -129,12 +129,15 @@ def _exact(value: Any, k: int) -> Fraction:
 
 
 def _flat_list(values: Any, what: str = "vertices") -> list[Any]:
-    """A flat sequence as a list; InputError for a string, a scalar or None (not a sequence)."""
+    """A flat sequence as a list; InputError saying what is expected for a string, a mapping, a
+    set, a scalar or None (not a sequence)."""
+    expected = "hole start indices" if what == "holes" else "flat coordinates [x0, y0, x1, y1, ...]"
     if isinstance(values, np.ndarray):
         return list(values.reshape(-1).tolist())
-    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
-        raise InputError(f"{what} must be a flat sequence of numbers, got {type(values).__name__}: "
-                         f"{values!r:.60}")
+    if (values is None or isinstance(values, (str, bytes, dict, set, frozenset))
+            or not hasattr(values, "__len__")):
+        raise InputError(f"{what} must be a sequence of {expected}, got {type(values).__name__}"
+                         + (f" {values!r}" if isinstance(values, (int, float)) else ""))
     return list(values)
 
 
@@ -300,25 +303,80 @@ def _hole_index(h: Any, count: int) -> int:
     return int(h)
 
 
+def _exact_xyz(rings: list[list[Any]]) -> list[list[tuple[Fraction, ...]]]:
+    """Every vertex's first three coordinates as Fractions; InputError naming the vertex otherwise."""
+    out, index = [], 0
+    for ring in rings:
+        exact = []
+        for p in ring:
+            try:
+                exact.append(tuple(_exact_real(v) for v in p[:3]))
+            except (TypeError, ValueError, OverflowError):
+                raise InputError(f"a coordinate is not a finite real: {list(p)!r}", f"vertex {index}") from None
+            index += 1
+        out.append(exact)
+    return out
+
+
+def _exact_real(value: Any) -> Fraction:
+    if isinstance(value, (bool, np.bool_, str, bytes)):
+        raise TypeError(value)
+    return Fraction(value)
+
+
 def _project_planar(rings: list[list[Any]]) -> list[list[Any]]:
-    """Drop the coordinate of the largest component of the outer ring's Newell normal (exactly)."""
-    outer = rings[0] if rings else []
+    """Project planar 3-D rings to 2-D exactly: drop the axis of the largest Newell-normal component.
+
+    The kept pair is the cyclic one ((y, z), (z, x) or (x, y)), seen from the positive side of
+    the dropped axis, so that dim=3 input in the plane z = 0 gives exactly what dim=2 gives.
+    Every vertex must lie exactly in the plane of the outer ring (through its first three
+    vertices that are not collinear); InputError names the first that does not.
+    """
+    exact = _exact_xyz(rings)
+    outer = exact[0] if exact else []
     normal = [Fraction(0)] * 3
-    for i, p in enumerate(outer):
-        q = outer[(i + 1) % len(outer)]
-        try:
-            a = [Fraction(v) for v in p[:3]]
-            b = [Fraction(v) for v in q[:3]]
-        except (TypeError, ValueError, OverflowError):
-            raise InputError(f"vertex {i} has a coordinate that is not a finite real: {p!r}") from None
+    for i, a in enumerate(outer):
+        b = outer[(i + 1) % len(outer)]
         normal[0] += (a[1] - b[1]) * (a[2] + b[2])
         normal[1] += (a[2] - b[2]) * (a[0] + b[0])
         normal[2] += (a[0] - b[0]) * (a[1] + b[1])
+    plane = _plane_of(outer)
+    if plane is not None:
+        origin, plane_normal = plane
+        index = 0
+        for ring in exact:
+            for p in ring:
+                if sum(n * (c - o) for n, c, o in zip(plane_normal, p, origin)) != 0:
+                    raise InputError(
+                        f"{_format_xyz(p)} is not in the plane of the outer ring (exactly); "
+                        "earcut with dim >= 3 takes planar polygons only: project nearly planar "
+                        "input to 2-D yourself and pass dim=2", f"vertex {index}")
+                index += 1
     drop = max(range(3), key=lambda k: (abs(normal[k]), k == 2))
     keep = {0: (1, 2), 1: (2, 0), 2: (0, 1)}[drop]  # cyclic order: seen from +axis, turns are kept
-    if normal[drop] < 0:
-        keep = keep[::-1]  # seen from the normal's side, so that the triangles face the normal
     return [[(p[keep[0]], p[keep[1]]) for p in ring] for ring in rings]
+
+
+def _plane_of(ring: list[tuple[Fraction, ...]]) -> Any:
+    """(point, normal) of the plane through the first three non-collinear vertices; None if there are none."""
+    if not ring:
+        return None
+    a = ring[0]
+    for i, b in enumerate(ring):
+        if b == a:
+            continue
+        u = [q - p for p, q in zip(a, b)]
+        for c in ring[i + 1:]:
+            v = [q - p for p, q in zip(a, c)]
+            normal = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+            if any(normal):
+                return a, normal
+        return None
+    return None
+
+
+def _format_xyz(p: tuple[Fraction, ...]) -> str:
+    return "(" + ", ".join(str(v) for v in p) + ")"
 
 
 # mapbox_earcut's four functions: (n, 2) vertices of one dtype, the end index of each ring.

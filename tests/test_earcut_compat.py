@@ -155,7 +155,7 @@ def test_steiner_point_on_an_edge_becomes_a_vertex_of_that_ring():
 @pytest.mark.parametrize("vertices, holes", [(None, None), ("0 0 1 0 0 1", None), (3, None),
                                              ([0, 0, 1, 0, 0, 1], 4), ([0, 0, 1, 0, 0, 1], "1")])
 def test_earcut_arguments_that_are_not_sequences(vertices, holes):
-    with pytest.raises(InputError, match="flat sequence"):
+    with pytest.raises(InputError, match="must be a sequence of"):
         earcut(vertices, holes)
 
 

@@ -31,8 +31,11 @@ TRIANGLE_SUFFIXES = (".node", ".ele", ".poly")
 
 
 def json_document(t: Triangulation) -> dict[str, Any]:
-    """The JSON form: float vertices, index triples, and the exact new vertices as strings."""
+    """The JSON form: float vertices, index triples, the exact new vertices as strings, and the
+    fill rule (``validate`` and ``render`` read it)."""
     document: dict[str, Any] = {"vertices": t.vertices.tolist(), "triangles": t.triangles.tolist()}
+    if getattr(t, "fill_rule", None) is not None:
+        document["fill_rule"] = t.fill_rule
     if len(t.vertices) > t.n_input:
         document["exact_new_vertices"] = _exact_new_vertices(t)
     return document
