@@ -12,9 +12,9 @@ import numpy as np
 import pytest
 
 from earclip_exact import validate
-from earclip_exact.boundary import build_boundary
+from earclip_exact.triangulator.boundary import build_boundary
 from earclip_exact.errors import InternalError
-from earclip_exact.inputs import read_polygon
+from earclip_exact.triangulator.inputs import read_polygon
 from earclip_exact.triangulator import _core
 from earclip_exact.triangulator.core import triangulate_loops
 from fuzz.shapes import spiral_cells, trace_cells
