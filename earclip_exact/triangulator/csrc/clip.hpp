@@ -33,7 +33,7 @@
 // edge turns below L and whose sector therefore spans more than a straight angle: a strictly
 // reflex node. For H = 0 (points only on the diagonal) the run may instead reach a or c, and
 // test 3 refuses that edge. Cutting an ear only shrinks the angles at a and c, so a node never
-// turns more reflex, and the set of nodes to look at only shrinks: the reflex grid drops for
+// turns more reflex, and the set of nodes to look at only shrinks: the reflex tree drops for
 // good the nodes that are dead or no longer strictly reflex.
 #ifndef EARCLIP_CLIP_HPP
 #define EARCLIP_CLIP_HPP
@@ -48,11 +48,12 @@
 #include "points.hpp"
 #include "primitives.hpp"
 #include "ring.hpp"
+#include "tree.hpp"
 
 namespace eec {
 
 // The state of clipping the rings of one call: per node the turn, the queue and the waiting
-// lists; per point this ring's nodes visiting it; the strictly reflex nodes in a grid. Sized
+// lists; per point this ring's nodes visiting it; the strictly reflex nodes in a k-d tree. Sized
 // once for all rings of the call and reset between rings.
 template <class P>
 class Clipper {
@@ -175,7 +176,7 @@ class Clipper {
     }
 
     // Test 2: a strictly reflex node, other than a and c and off the corner points, in the
-    // closed triangle ia, ib, ic. The grid walks only the cells the triangle can reach.
+    // closed triangle ia, ib, ic, found through the reflex tree.
     Index reflex_blocker(Index a, Index c, Index ia, Index ib, Index ic) {
         const std::vector<Index>& point = rings_.point;
         Index corners[3] = {ia, ib, ic};
@@ -197,29 +198,45 @@ class Clipper {
             return pts_.orient(ia, ib, iq) >= 0 && pts_.orient(ib, ic, iq) >= 0 &&
                    pts_.orient(ic, ia, iq) >= 0;
         };
-        const double xs[3] = {pts_.approx_x(ia), pts_.approx_x(ib), pts_.approx_x(ic)};
-        const double ys[3] = {pts_.approx_y(ia), pts_.approx_y(ib), pts_.approx_y(ic)};
-        return reflex_.scan(reflex_.frame.triangle(xs, ys), keep, inside);
+        double x0 = pts_.approx_x(x_lo), x1 = pts_.approx_x(x_hi);
+        double y0 = pts_.approx_y(y_lo), y1 = pts_.approx_y(y_hi);
+        auto outside = [&](double bx0, double by0, double bx1, double by1) {
+            return box_outside_triangle(ia, ib, ic, bx0, by0, bx1, by1);
+        };
+        return reflex_.scan(x0, y0, x1, y1, outside, keep, inside);
     }
 
-    // Per-ring state: turns, the points visited more than once, the reflex grid, the queue.
+    // True when the box lies strictly right of one side of the counter-clockwise triangle, so
+    // holds none of its points. Float input only (the boxes are then of exact coordinates);
+    // for exact input the box test alone filters.
+    bool box_outside_triangle(Index ia, Index ib, Index ic, double bx0, double by0, double bx1,
+                              double by1) const {
+        if constexpr (P::exact_callbacks) {
+            (void)ia, (void)ib, (void)ic, (void)bx0, (void)by0, (void)bx1, (void)by1;
+            return false;
+        } else {
+            const Index side[3][2] = {{ia, ib}, {ib, ic}, {ic, ia}};
+            for (const auto& pq : side) {
+                double px = pts_.x(pq[0]), py = pts_.y(pq[0]), qx = pts_.x(pq[1]), qy = pts_.y(pq[1]);
+                // the box corner furthest to the left of p -> q
+                double cx = qy < py ? bx1 : bx0;
+                double cy = qx > px ? by1 : by0;
+                if (shewchuk::orient2d(px, py, qx, qy, cx, cy) < 0) return true;
+            }
+            return false;
+        }
+    }
+
+    // Per-ring state: turns, the points visited more than once, the reflex tree, the queue.
     void prepare(Index count) {
         const std::vector<Index>& point = rings_.point;
         reflex_nodes_.clear();
-        double x0 = 0, x1 = 0, y0 = 0, y1 = 0, big = 0;
-        bool first = true;
         for (Index n : nodes_) {
             update_convexity(n);
             if (turn_[n] < 0) reflex_nodes_.push_back(n);
             at_next_[n] = at_head_[point[n]];
             at_head_[point[n]] = n;
-            double x = pts_.approx_x(point[n]), y = pts_.approx_y(point[n]);
-            if (first) x0 = x1 = x, y0 = y1 = y, first = false;
-            x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-            big = std::max(big, std::max(std::fabs(x), std::fabs(y)));
         }
-        reflex_.frame.init(x0, y0, x1, y1, std::max<std::int64_t>(reflex_nodes_.size(), 1),
-                           approximation_error(!P::exact_callbacks, big));
         reflex_.build(reflex_nodes_.data(), static_cast<Index>(reflex_nodes_.size()),
                       [&](Index n, double& x, double& y) {
                           x = pts_.approx_x(point[n]);
@@ -323,7 +340,7 @@ class Clipper {
     std::vector<Index> at_next_;          // per node: the next node of this ring at its point
     std::vector<Index> nodes_, reflex_nodes_, queue_;
     Index queue_first_ = 0, queue_count_ = 0;
-    PointGrid reflex_;
+    PointTree reflex_;
 };
 
 }  // namespace eec
