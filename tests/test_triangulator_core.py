@@ -108,12 +108,20 @@ def test_square_spiral():
     check([trace_cells(spiral_cells(30))])
 
 
-def test_round_spiral_of_floats():
-    m = 400
+def round_spiral(m):
     t = np.linspace(0.0, 6 * math.pi, m)
     outer = [(float((1 + u) * math.cos(u)), float((1 + u) * math.sin(u))) for u in t]
     inner = [(float((0.5 + u) * math.cos(u)), float((0.5 + u) * math.sin(u))) for u in t]
-    check([outer + inner[::-1]])
+    return outer + inner[::-1]
+
+
+@pytest.mark.parametrize("m", [400, 1000])  # 2000 vertices crowd the reflex grid: the tree serves
+def test_round_spiral_of_floats(m):
+    check([round_spiral(m)])
+
+
+def test_round_spiral_on_the_exact_path():
+    check([[(Fraction(x), Fraction(y)) for x, y in round_spiral(1000)]])
 
 
 def test_many_holes():

@@ -33,7 +33,7 @@
 // edge turns below L and whose sector therefore spans more than a straight angle: a strictly
 // reflex node. For H = 0 (points only on the diagonal) the run may instead reach a or c, and
 // test 3 refuses that edge. Cutting an ear only shrinks the angles at a and c, so a node never
-// turns more reflex, and the set of nodes to look at only shrinks: the reflex tree drops for
+// turns more reflex, and the set of nodes to look at only shrinks: the reflex index drops for
 // good the nodes that are dead or no longer strictly reflex.
 #ifndef EARCLIP_CLIP_HPP
 #define EARCLIP_CLIP_HPP
@@ -53,7 +53,7 @@
 namespace eec {
 
 // The state of clipping the rings of one call: per node the turn, the queue and the waiting
-// lists; per point this ring's nodes visiting it; the strictly reflex nodes in a k-d tree. Sized
+// lists; per point this ring's nodes visiting it; the strictly reflex nodes in a grid or tree. Sized
 // once for all rings of the call and reset between rings.
 template <class P>
 class Clipper {
@@ -176,7 +176,7 @@ class Clipper {
     }
 
     // Test 2: a strictly reflex node, other than a and c and off the corner points, in the
-    // closed triangle ia, ib, ic, found through the reflex tree.
+    // closed triangle ia, ib, ic, found through the reflex grid or tree.
     Index reflex_blocker(Index a, Index c, Index ia, Index ib, Index ic) {
         const std::vector<Index>& point = rings_.point;
         Index corners[3] = {ia, ib, ic};
@@ -198,12 +198,17 @@ class Clipper {
             return pts_.orient(ia, ib, iq) >= 0 && pts_.orient(ib, ic, iq) >= 0 &&
                    pts_.orient(ic, ia, iq) >= 0;
         };
+        if (!use_tree_) {
+            const double xs[3] = {pts_.approx_x(ia), pts_.approx_x(ib), pts_.approx_x(ic)};
+            const double ys[3] = {pts_.approx_y(ia), pts_.approx_y(ib), pts_.approx_y(ic)};
+            return reflex_grid_.scan(reflex_grid_.frame.triangle(xs, ys), keep, inside);
+        }
         double x0 = pts_.approx_x(x_lo), x1 = pts_.approx_x(x_hi);
         double y0 = pts_.approx_y(y_lo), y1 = pts_.approx_y(y_hi);
         auto outside = [&](double bx0, double by0, double bx1, double by1) {
             return box_outside_triangle(ia, ib, ic, bx0, by0, bx1, by1);
         };
-        return reflex_.scan(x0, y0, x1, y1, outside, keep, inside);
+        return reflex_tree_.scan(x0, y0, x1, y1, outside, keep, inside);
     }
 
     // True when the box lies strictly right of one side of the counter-clockwise triangle, so
@@ -227,7 +232,7 @@ class Clipper {
         }
     }
 
-    // Per-ring state: turns, the points visited more than once, the reflex tree, the queue.
+    // Per-ring state: turns, the points visited more than once, the reflex index, the queue.
     void prepare(Index count) {
         const std::vector<Index>& point = rings_.point;
         reflex_nodes_.clear();
@@ -237,11 +242,29 @@ class Clipper {
             at_next_[n] = at_head_[point[n]];
             at_head_[point[n]] = n;
         }
-        reflex_.build(reflex_nodes_.data(), static_cast<Index>(reflex_nodes_.size()),
-                      [&](Index n, double& x, double& y) {
-                          x = pts_.approx_x(point[n]);
-                          y = pts_.approx_y(point[n]);
-                      });
+        // The reflex nodes in a grid (grid.hpp), or in a k-d tree (tree.hpp) when the grid's
+        // cells are crowded (points along curves: a spiral's arms, a coastline). Measured on
+        // 10^5 vertices (CPU ms, grid / tree): comb 24 / 53, square with 10^4 holes 77 / 109,
+        // random star 263 / 557, spiral 178 / 86; crowding there: about 1-3 except the spiral's
+        // 20 and more.
+        auto xy = [&](Index n, double& x, double& y) {
+            x = pts_.approx_x(point[n]);
+            y = pts_.approx_y(point[n]);
+        };
+        double x0 = 0, x1 = 0, y0 = 0, y1 = 0, big = 0;
+        for (std::size_t k = 0; k < reflex_nodes_.size(); ++k) {
+            double x, y;
+            xy(reflex_nodes_[k], x, y);
+            if (k == 0) x0 = x1 = x, y0 = y1 = y;
+            x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            big = std::max(big, std::max(std::fabs(x), std::fabs(y)));
+        }
+        reflex_grid_.frame.init(x0, y0, x1, y1, std::max<std::int64_t>(reflex_nodes_.size(), 1),
+                                approximation_error(!P::exact_callbacks, big));
+        Index count_reflex = static_cast<Index>(reflex_nodes_.size());
+        reflex_grid_.build(reflex_nodes_.data(), count_reflex, xy);
+        use_tree_ = reflex_grid_.crowding() > crowded;
+        if (use_tree_) reflex_tree_.build(reflex_nodes_.data(), count_reflex, xy);
         queue_.assign(static_cast<std::size_t>(count), NONE);
         queue_first_ = queue_count_ = 0;
     }
@@ -340,7 +363,10 @@ class Clipper {
     std::vector<Index> at_next_;          // per node: the next node of this ring at its point
     std::vector<Index> nodes_, reflex_nodes_, queue_;
     Index queue_first_ = 0, queue_count_ = 0;
-    PointTree reflex_;
+    static constexpr double crowded = 8.0;  // the grid's crowding above which the tree serves
+    PointGrid reflex_grid_;
+    PointTree reflex_tree_;
+    bool use_tree_ = false;
 };
 
 }  // namespace eec

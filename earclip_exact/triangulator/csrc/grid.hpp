@@ -240,6 +240,14 @@ class PointGrid {
         for (std::int64_t c = 0; c <= cells; ++c) skip_[c] = (c < cells && live_[c] == 0) ? c + 1 : c;
     }
 
+    // How many items an item shares its cell with, on average (the sum of squared bucket sizes
+    // over the item count): about 1 for spread points, about sqrt(n) for points on a curve.
+    double crowding() const {
+        double sum = 0;
+        for (Index live : live_) sum += static_cast<double>(live) * live;
+        return items_.empty() ? 0.0 : sum / static_cast<double>(items_.size());
+    }
+
     // The first cell at or after c that may hold items (cells() when none).
     std::int64_t next_nonempty(std::int64_t c) {
         while (skip_[c] != c) {

@@ -59,8 +59,9 @@ class PointTree {
             const Node& node = nodes_[k];
             if (node.live == 0) continue;
             if (node.x1 < x0 || node.x0 > x1 || node.y1 < y0 || node.y0 > y1) continue;
-            if (outside(node.x0, node.y0, node.x1, node.y1)) continue;
-            if (node.hi - node.lo > leaf_size) {
+            bool leaf = node.hi - node.lo <= leaf_size;
+            if (!leaf && outside(node.x0, node.y0, node.x1, node.y1)) continue;  // leaves: tested point by point
+            if (!leaf) {
                 assert(top + 2 <= 128);
                 stack[top++] = 2 * k + 2;
                 stack[top++] = 2 * k + 1;
