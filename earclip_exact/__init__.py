@@ -18,6 +18,7 @@ _EXPORTS = {
     "OptionalDependencyError": "errors", "check_rounded": "triangulator.fillrule",
     "RoundingReport": "triangulator.fillrule", "insert_points": "mesh.refinement",
     "quality_report": "mesh.quality",
+    "triangulate_many": "batch", "TriangulationBatch": "batch",
 }
 
 __all__ = sorted(_EXPORTS)
