@@ -23,8 +23,8 @@ def city_ragged(count, seed=0, invalid=0.001):
     Examples
     --------
     >>> coords, rings, polygons = city_ragged(5, seed=1)
-    >>> coords.dtype, len(polygons) - 1, rings[0], polygons[0]
-    (dtype('float64'), 5, 0, 0)
+    >>> coords.dtype, len(polygons) - 1, int(rings[-1]) == len(coords)
+    (dtype('float64'), 5, True)
     """
     rng = np.random.default_rng(seed)
     blocks, ring_sizes, polygon_rings = [], [], []
