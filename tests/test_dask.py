@@ -1,0 +1,82 @@
+"""earclip_exact.dask on a real local ``distributed`` cluster (two worker processes on 127.0.0.1).
+
+Results are compared with ``triangulate_many`` on the whole frame, so they must be identical
+whatever the partitioning, the scheduler and the worker that ran each partition.
+"""
+import numpy as np
+import pytest
+
+dask = pytest.importorskip("dask")
+dd = pytest.importorskip("dask.dataframe")
+distributed = pytest.importorskip("distributed")
+geopandas = pytest.importorskip("geopandas")
+shapely = pytest.importorskip("shapely")
+pandas = pytest.importorskip("pandas")
+
+from earclip_exact import dask as earclip_dask  # noqa: E402
+from earclip_exact import geo  # noqa: E402
+from fuzz.city import city_geometries  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  host="127.0.0.1", dashboard_address=None) as local:
+        yield local
+
+
+def city_frame(count=120):
+    geometries = city_geometries(count, seed=9, invalid=0.05)
+    geometries[7] = None
+    geometries[11] = shapely.Polygon([(0, 0), (2, 2), (2, 0), (0, 2)])  # a bow-tie
+    return geopandas.GeoDataFrame({"id": np.arange(count)}, geometry=geometries,
+                                  index=np.arange(count) * 3, crs="EPSG:25832")
+
+
+def assert_same_frame(got, want):
+    got = got.sort_index()
+    assert got.index.equals(want.index) and got.crs == want.crs
+    assert list(got.columns) == list(want.columns)
+    assert got["status"].tolist() == want["status"].tolist()
+    assert got["error"].tolist() == want["error"].tolist()
+    assert got["id"].tolist() == want["id"].tolist()
+    for a, b in zip(got.geometry.values, want.geometry.values):
+        assert (a is None and b is None) or shapely.equals_exact(a, b, tolerance=0)
+
+
+def test_dask_geopandas_on_a_cluster(cluster):
+    dask_geopandas = pytest.importorskip("dask_geopandas")
+    frame = city_frame()
+    want = geo.triangulate(frame)
+    lazy = earclip_dask.triangulate(dask_geopandas.from_geopandas(frame, npartitions=4))
+    assert lazy.npartitions == 4
+    with distributed.Client(cluster) as client:
+        got = client.compute(lazy).result()
+        assert len(client.scheduler_info()["workers"]) == 2
+    assert_same_frame(got, want)
+    assert set(got["status"]) == {"ok", "rejected", "missing"}
+
+
+def test_plain_dask_frames_by_scheduler_address(cluster, tmp_path):
+    """No dask-geopandas: pandas partitions with WKB geometry, as dask.dataframe.read_parquet gives."""
+    frame = city_frame(60)
+    want = geo.triangulate(frame)
+    plain = pandas.DataFrame({"id": frame["id"], "geometry": shapely.to_wkb(frame.geometry.values)})
+    with dask.config.set({"dataframe.convert-string": False}):  # keep WKB as bytes
+        plain = dd.from_pandas(plain, npartitions=3)
+    lazy = earclip_dask.triangulate(plain)
+    with earclip_dask.connect(cluster.scheduler_address) as client:
+        got = client.compute(lazy).result()
+    got = geopandas.GeoDataFrame(got, geometry="geometry").set_crs(frame.crs)
+    assert_same_frame(got, want)
+
+
+def test_geoparquet_round_trip(cluster, tmp_path):
+    dask_geopandas = pytest.importorskip("dask_geopandas")
+    frame = city_frame(80)
+    frame.to_parquet(tmp_path / "in.parquet", row_group_size=20)
+    lazy = earclip_dask.triangulate(dask_geopandas.read_parquet(tmp_path / "in.parquet"))
+    with distributed.Client(cluster):
+        lazy.to_parquet(tmp_path / "out")
+    got = geopandas.read_parquet(tmp_path / "out")
+    assert_same_frame(got, geo.triangulate(frame))
