@@ -25,7 +25,11 @@ class InputError(EarclipError, ValueError):
 
     def __init__(self, message: str, where: str | None = None) -> None:
         self.where = where
+        self._message = message
         super().__init__(f"{where}: {message}" if where else message)
+
+    def __reduce__(self):  # so that errors cross process boundaries (Dask, process pools) intact
+        return self.__class__, (self._message, self.where)
 
 
 class InputShapeError(InputError, TypeError):
@@ -77,6 +81,9 @@ class InvalidPolygonError(EarclipError, ValueError):
             + (f"; rings {list(self.rings)}" if self.rings else "")
             + (f"; edges (ring, edge) {list(self.edges)[:6]}" if self.edges else ""))
 
+    def __reduce__(self):
+        return self.__class__, (self.reason, self.witness, self.winding, self.rings, self.edges)
+
 
 class TriangulationDefectError(EarclipError, ValueError):
     """Raised by ``check_triangulation`` on the first defect of a triangulation.
@@ -92,6 +99,9 @@ class TriangulationDefectError(EarclipError, ValueError):
     def __init__(self, defect: Any) -> None:
         self.defect = defect
         super().__init__(str(defect))
+
+    def __reduce__(self):
+        return self.__class__, (self.defect,)
 
 
 class InternalError(AssertionError):

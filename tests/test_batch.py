@@ -307,3 +307,12 @@ def test_city_is_triangulated_and_valid():
     assert_batch_matches(result, [expected(p) for p in polygons])
     for rings, got in zip(polygons, result):
         assert_valid(rings, got)
+
+
+def test_batches_and_errors_survive_pickling():
+    """Dask and process pools move results between processes: errors keep their data."""
+    import pickle
+    result = triangulate_many([SQUARE_WITH_HOLE, BOW_TIE, [[(0, 0), (1, "x")]], None])
+    copy = pickle.loads(pickle.dumps(result))
+    assert_batch_matches(copy, [result[0], result[1], result[2], None])
+    assert copy[2].where == result[2].where == "ring 0, vertex 1"
