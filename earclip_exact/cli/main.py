@@ -10,7 +10,7 @@ import sys
 
 from ..errors import EarclipError, InvalidPolygonError, TriangulationDefectError
 
-COMMANDS = ("demo", "triangulate", "validate", "render")
+COMMANDS = ("demo", "triangulate", "validate", "render", "triangulate_many")
 
 
 def build_parser():
