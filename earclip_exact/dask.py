@@ -88,6 +88,6 @@ def connect(scheduler=None, workers=None, threads_per_worker=1):
             yield client
         return
     with LocalCluster(n_workers=workers or 1, threads_per_worker=threads_per_worker,
-                      processes=True, host="127.0.0.1", dashboard_address=None) as cluster, \
+                      processes=True, host="127.0.0.1", dashboard_address=":0") as cluster, \
             Client(cluster) as client:
         yield client

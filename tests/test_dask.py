@@ -21,7 +21,7 @@ from fuzz.city import city_geometries  # noqa: E402
 @pytest.fixture(scope="module")
 def cluster():
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  host="127.0.0.1", dashboard_address=None) as local:
+                                  host="127.0.0.1", dashboard_address=":0") as local:
         yield local
 
 
@@ -80,3 +80,20 @@ def test_geoparquet_round_trip(cluster, tmp_path):
         lazy.to_parquet(tmp_path / "out")
     got = geopandas.read_parquet(tmp_path / "out")
     assert_same_frame(got, geo.triangulate(frame))
+
+
+@pytest.mark.parametrize("where", ["scheduler", "workers"])
+def test_cli_on_dask_writes_what_it_writes_locally(cluster, tmp_path, where):
+    from earclip_exact.cli import main
+    frame = city_frame(70).rename(columns={"id": "building"})
+    frame.to_parquet(tmp_path / "in.parquet")
+    assert main(["triangulate-many", str(tmp_path / "in.parquet"), str(tmp_path / "local.parquet"),
+                 "--no-progress"]) == 0
+    on_dask = (["--scheduler", cluster.scheduler_address] if where == "scheduler"
+               else ["--workers", "1"])
+    assert main(["triangulate-many", str(tmp_path / "in.parquet"), str(tmp_path / "dask.parquet"),
+                 "--chunk-size", "9", "--no-progress", *on_dask]) == 0
+    local = geopandas.read_parquet(tmp_path / "local.parquet")
+    remote = geopandas.read_parquet(tmp_path / "dask.parquet")
+    assert local.to_wkb().equals(remote.to_wkb()) and local.crs == remote.crs
+    assert "rejected" in set(remote["status"])
