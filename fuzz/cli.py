@@ -20,6 +20,11 @@ def build_parser():
     run.add_argument("--out", default=None, help="corpus directory (default fuzz/corpus/TARGET)")
     run.add_argument("--per-kind", type=int, default=3, help="shrunk examples to keep per defect kind")
     run.add_argument("--shrink-seconds", type=float, default=60.0)
+    where = run.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, default=None, metavar="N",
+                       help="run N shards of the campaign in local processes (seeds SEED*1000+k)")
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="run the shards on the Dask cluster at ADDRESS (one a worker thread)")
     add_caps(run)
     run.set_defaults(handler=run_command)
     rep = sub.add_parser("replay", help="replay a corpus directory or file; exit 1 if an "
@@ -70,10 +75,17 @@ def add_caps(parser):
 
 
 def run_command(args):
-    from .campaign import run_campaign
-    tally = run_campaign(args.target, args.families, args.seconds, args.seed, args.out,
-                         per_kind=args.per_kind, shrink_seconds=args.shrink_seconds,
-                         timeout=args.timeout, memory_mb=args.memory_mb)
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers must be at least 1, got {args.workers}")
+    caps = dict(per_kind=args.per_kind, shrink_seconds=args.shrink_seconds,
+                timeout=args.timeout, memory_mb=args.memory_mb)
+    if args.scheduler or (args.workers or 1) > 1:
+        from .parallel import run_parallel
+        tally = run_parallel(args.target, args.families, args.seconds, args.seed, args.out,
+                             workers=args.workers, scheduler=args.scheduler, **caps)
+    else:
+        from .campaign import run_campaign
+        tally = run_campaign(args.target, args.families, args.seconds, args.seed, args.out, **caps)
     print(f"{args.target}: {tally.cases} cases, {tally.failing} failing")
     for kind, count in sorted(tally.by_kind.items()):
         print(f"  {kind}: {count}")

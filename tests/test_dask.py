@@ -3,6 +3,9 @@
 Results are compared with ``triangulate_many`` on the whole frame, so they must be identical
 whatever the partitioning, the scheduler and the worker that ran each partition.
 """
+import os
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -18,11 +21,23 @@ from earclip_exact import geo  # noqa: E402
 from fuzz.city import city_geometries  # noqa: E402
 
 
+TESTS = str(Path(__file__).parent)
+
+
 @pytest.fixture(scope="module")
 def cluster():
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  host="127.0.0.1", dashboard_address=":0") as local:
-        yield local
+    # The workers (and the fuzz targets they start) can import the test helpers.
+    saved = os.environ.get("PYTHONPATH")
+    os.environ["PYTHONPATH"] = os.pathsep.join([TESTS] + ([saved] if saved else []))
+    try:
+        with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                      host="127.0.0.1", dashboard_address=":0") as local:
+            yield local
+    finally:
+        if saved is None:
+            os.environ.pop("PYTHONPATH", None)
+        else:
+            os.environ["PYTHONPATH"] = saved
 
 
 def city_frame(count=120):
@@ -97,3 +112,13 @@ def test_cli_on_dask_writes_what_it_writes_locally(cluster, tmp_path, where):
     remote = geopandas.read_parquet(tmp_path / "dask.parquet")
     assert local.to_wkb().equals(remote.to_wkb()) and local.crs == remote.crs
     assert "rejected" in set(remote["status"])
+
+
+def test_fuzz_shards_on_the_cluster(cluster, tmp_path):
+    from fuzz.campaign import replay
+    from fuzz.parallel import run_parallel
+    tally = run_parallel("fuzz_broken_target:drop_last", ["simple"], seconds=3, seed=5,
+                         out_dir=str(tmp_path), scheduler=cluster.scheduler_address, per_kind=1,
+                         shrink_seconds=2, timeout=20, progress=None)
+    assert tally.cases > 0 and "gap" in tally.by_kind and tally.saved
+    assert all(kinds for _, _, kinds in replay(str(tmp_path), timeout=20))
