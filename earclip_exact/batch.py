@@ -7,8 +7,9 @@ not handle (other options, coordinates that are not float64, ill-formed polygons
 special) to ``triangulate`` polygon by polygon. So every polygon's result, or its error, is the one
 ``triangulate`` gives it, whatever the thread count.
 
-May import: numpy, the standard library, the public API (``api``, ``result``, ``errors``,
-``inputs``) and the core's batch entry; shapely only when the input is shapely's.
+May import: numpy, the standard library, the public surface (``api``, ``result``, ``errors``),
+the triangulator's input reader and its core's batch entry; shapely only when the input is
+shapely's.
 """
 import concurrent.futures
 import enum
@@ -16,7 +17,7 @@ import enum
 import numpy as np
 
 from .errors import EarclipError, InputError, InvalidPolygonError
-from .inputs import read_polygon
+from .triangulator.inputs import read_polygon
 from .result import Triangulation
 
 _FLOAT_EXACT = 2.0 ** 53  # integers beyond this may have been rounded on their way into float64
@@ -30,6 +31,14 @@ class Status(enum.IntEnum):
     REJECTED = 1     #: ill-formed (``InvalidPolygonError``, with its witness)
     INPUT_ERROR = 2  #: unusable input (``InputError``)
     MISSING = 3      #: None, an empty geometry, or a GeoJSON Feature without a geometry
+
+    @property
+    def label(self):
+        """The name written to files: ``"ok"``, ``"rejected"``, ``"input_error"``, ``"missing"``."""
+        return self.name.lower()
+
+
+STATUS_LABELS = tuple(state.label for state in Status)
 
 
 class TriangulationBatch:
@@ -100,7 +109,18 @@ class TriangulationBatch:
     def counts(self):
         """How many polygons ended in each status, as ``{"ok": ..., "rejected": ..., ...}``."""
         tally = np.bincount(self.status.astype(np.int64), minlength=len(Status))
-        return {state.name.lower(): int(tally[state]) for state in Status}
+        return {state.label: int(tally[state]) for state in Status}
+
+    def status_labels(self):
+        """Each polygon's status as a word (``Status.label``), a list of P strings."""
+        return [STATUS_LABELS[s] for s in self.status.tolist()]
+
+    def error_messages(self):
+        """Each polygon's error message, or None where it has none: a list of P."""
+        messages = [None] * len(self)
+        for i, error in self.errors.items():
+            messages[i] = str(error)
+        return messages
 
     def to_shapely(self, geometry_collection=False):
         """Each polygon's triangles as a shapely geometry: a numpy object array of length P.

@@ -7,10 +7,8 @@ the ``[geo]`` extra (shapely, geopandas, pyarrow).
 
 May import: the public batch API, numpy, pandas, geopandas, shapely.
 """
-from .batch import Status, triangulate_many
+from .batch import triangulate_many
 from .errors import InputError
-
-STATUS_NAMES = tuple(state.name.lower() for state in Status)  # "ok", "rejected", ...
 
 
 def triangulate(data, *, fill_rule=None, refine=False, method=None, threads=None,
@@ -64,10 +62,8 @@ def triangulate(data, *, fill_rule=None, refine=False, method=None, threads=None
         raise InputError(f"expected a GeoSeries or GeoDataFrame, got {type(data).__name__}")
     batch = triangulate_many(np.asarray(series.values, dtype=object), fill_rule=fill_rule,
                              refine=refine, method=method, threads=threads)
-    status = np.array(STATUS_NAMES, dtype=object)[batch.status.astype(np.int64)]
-    errors = np.full(len(batch), None, dtype=object)
-    for i, error in batch.errors.items():
-        errors[i] = str(error)
+    status = np.array(batch.status_labels(), dtype=object)
+    errors = np.array(batch.error_messages(), dtype=object)
     columns = {}
     if isinstance(data, geopandas.GeoDataFrame) and keep_columns:
         for column in (status_column, error_column):

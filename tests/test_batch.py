@@ -20,7 +20,7 @@ from earclip_exact import triangulate
 from earclip_exact.batch import Status, TriangulationBatch, triangulate_many
 from earclip_exact.errors import InputError, InvalidPolygonError
 from earclip_exact.result import Triangulation
-from earclip_exact.validate import validate
+from earclip_exact.validator import validate
 from fuzz.city import city_geometries, city_rings
 from fuzz.strategies import polygons as polygon_strategy
 from oracle import on_some_edge, winding_number

@@ -11,8 +11,9 @@ are in the output); 2 for unusable input or options.
 import sys
 import time
 
-from .api import FILL_RULES
-from .errors import InputError
+from ..api import FILL_RULES
+from ..batch import triangulate_many
+from ..errors import InputError
 
 
 def add_parser(subparsers):
@@ -52,19 +53,20 @@ def run(args):
         if value is not None and value < 1:
             raise InputError(f"--{name.replace('_', '-')} must be at least 1, got {value}")
     try:
-        from . import batch_io
         import pyarrow  # noqa: F401
         import shapely  # noqa: F401
+
+        from ..io import geofiles
     except ImportError as exc:
         raise InputError(f"triangulate-many needs the [geo] extra ({exc.name} is missing): "
                          f"pip install 'earclip-exact[geo]'") from None
     options = {"fill_rule": args.fill_rule, "refine": args.refine, "threads": args.threads}
     started = time.perf_counter()
-    source = batch_io.open_source(args.input)
+    source = geofiles.open_source(args.input)
     source.check_new_columns(args.status_column, args.error_column)
     if args.status_column == args.error_column:
         raise InputError("--status-column and --error-column must differ")
-    sink = batch_io.open_sink(args.output, source.crs, source.geometry_name, args.status_column,
+    sink = geofiles.open_sink(args.output, source.crs, source.geometry_name, args.status_column,
                               args.error_column, args.geometry_collection)
     progress = Progress(source.total, enabled=not args.no_progress)
     tally = Tally()
@@ -73,7 +75,7 @@ def run(args):
         if args.scheduler or args.workers:
             results = _on_dask(chunks, options, sink, args)
         else:
-            results = (batch_io.triangulate_chunk(c, options, sink.wants_wkb, args.geometry_collection)
+            results = (triangulate_chunk(c, options, sink.wants_wkb, args.geometry_collection)
                        for c in chunks)
         for result in results:
             sink.write(result)
@@ -89,13 +91,12 @@ def run(args):
 def _on_dask(chunks, options, sink, args):
     """Yield the chunks' results in order, with at most two tasks a worker in flight."""
     try:
-        from .dask import connect
+        from ..dask import connect
     except ImportError:
         raise InputError("--scheduler / --workers need the [dask] extra: "
                          "pip install 'earclip-exact[dask]'") from None
     from collections import deque
 
-    from .batch_io import triangulate_chunk
     try:
         context = connect(args.scheduler, args.workers)
         client = context.__enter__()
@@ -114,6 +115,22 @@ def _on_dask(chunks, options, sink, args):
             yield pending.popleft().result()
     finally:
         context.__exit__(None, None, None)
+
+
+def triangulate_chunk(chunk, options, want_wkb=False, geometry_collection=False):
+    """Triangulate one chunk of a file (here or on a Dask worker): its ``ChunkResult``."""
+    from ..io.geofiles import ChunkResult
+    if chunk.wkb is not None:
+        import shapely
+        polygons = shapely.from_wkb(chunk.wkb, on_invalid="ignore")
+    else:
+        polygons = chunk.geometries
+    batch = triangulate_many(polygons, **options)
+    wkb = None
+    if want_wkb:
+        import shapely
+        wkb = shapely.to_wkb(batch.to_shapely(geometry_collection))
+    return ChunkResult(chunk.attributes, batch, batch.status_labels(), batch.error_messages(), wkb)
 
 
 class Tally:

@@ -1,15 +1,16 @@
-"""Polygon files in chunks, for ``earclip-exact triangulate-many``: read, triangulate, write.
+"""Polygon files in chunks, for ``earclip-exact triangulate-many``: read and write.
 
 What it owns: sources (GeoJSON FeatureCollections, GeoJSON lines, GeoParquet) that yield
-``Chunk``s of geometries with their attributes (a pyarrow Table), the one function that turns a
-chunk into a ``ChunkResult`` (``triangulate_chunk``, run in this process or on a Dask worker), and
-sinks (GeoParquet, GeoJSON lines, GeoJSON, ``.npz``) that write results chunk by chunk, in order.
+``Chunk``s of geometries with their attributes (a pyarrow Table), and sinks (GeoParquet, GeoJSON
+lines, GeoJSON, ``.npz``) that write ``ChunkResult``s (a chunk's attributes with its batch of
+triangulations, statuses and messages) chunk by chunk, in order.
 GeoParquet is read a record batch at a time and written a row group at a time, so memory stays
 bounded by the chunk size; GeoJSON input is parsed whole; ``.npz`` output is kept whole until
 the end. Coordinates are written exactly: WKB doubles, and JSON floats in their shortest
 round-trip form. Optional: needs the ``[geo]`` extra (shapely, pyarrow).
 
-May import: ``batch``, ``errors``, numpy, shapely, pyarrow (pyproj where a GeoJSON names a CRS).
+May import: ``errors``, numpy, shapely, pyarrow (pyproj where a GeoJSON names a CRS); the batch
+itself comes in from the caller (it is read through its columns only).
 """
 import json
 import os
@@ -17,14 +18,12 @@ import sys
 
 import numpy as np
 
-from .batch import Status, triangulate_many
-from .errors import InputError
+from ..errors import InputError
 
 GEOJSON_LINES = (".geojsonl", ".geojsons", ".geojsonseq", ".jsonl", ".ndjson")
 GEOJSON = (".geojson", ".json")
 PARQUET = (".parquet", ".geoparquet", ".pq")
 NPZ = (".npz",)
-STATUS_NAMES = tuple(state.name.lower() for state in Status)
 _CRS84 = object()  # GeoParquet's default: no "crs" key at all
 
 
@@ -41,27 +40,15 @@ class Chunk:
 
 
 class ChunkResult:
-    """A chunk's attributes, its ``TriangulationBatch``, and the WKB of its triangles if asked."""
+    """A chunk's attributes and ``TriangulationBatch``, a status name and an error message (or
+    None) a row, and the WKB of each row's triangles where the sink wants it."""
 
-    def __init__(self, attributes, batch, wkb=None):
+    def __init__(self, attributes, batch, statuses, messages, wkb=None):
         self.attributes = attributes
         self.batch = batch
+        self.statuses = statuses
+        self.messages = messages
         self.wkb = wkb
-
-
-def triangulate_chunk(chunk, options, want_wkb=False, geometry_collection=False):
-    """Triangulate one chunk (in this process or on a worker) and return its ``ChunkResult``."""
-    if chunk.wkb is not None:
-        import shapely
-        polygons = shapely.from_wkb(chunk.wkb, on_invalid="ignore")
-    else:
-        polygons = chunk.geometries
-    batch = triangulate_many(polygons, **options)
-    wkb = None
-    if want_wkb:
-        import shapely
-        wkb = shapely.to_wkb(batch.to_shapely(geometry_collection))
-    return ChunkResult(chunk.attributes, batch, wkb)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -264,17 +251,6 @@ class _Sink:
             raise InputError(f"cannot write ({exc.strerror or exc})", where=self.path) from None
 
 
-def _statuses(batch):
-    return np.array(STATUS_NAMES, dtype=object)[batch.status.astype(np.int64)].tolist()
-
-
-def _messages(batch):
-    messages = [None] * len(batch)
-    for i, error in batch.errors.items():
-        messages[i] = str(error)
-    return messages
-
-
 class ParquetSink(_Sink):
     """GeoParquet 1.1, WKB geometry, one row group per chunk."""
 
@@ -289,8 +265,8 @@ class ParquetSink(_Sink):
         import pyarrow as pa
         import pyarrow.parquet as pq
         table = result.attributes
-        table = table.append_column(self.status_column, pa.array(_statuses(result.batch), pa.string()))
-        table = table.append_column(self.error_column, pa.array(_messages(result.batch), pa.string()))
+        table = table.append_column(self.status_column, pa.array(result.statuses, pa.string()))
+        table = table.append_column(self.error_column, pa.array(result.messages, pa.string()))
         table = table.append_column(self.geometry_name, pa.array(list(result.wkb), pa.binary()))
         if self.writer is None:
             column = {"encoding": "WKB",
@@ -309,17 +285,13 @@ class ParquetSink(_Sink):
 
     def close(self):
         if self.writer is None:  # no chunk at all: an empty file with the columns
-            import pyarrow as pa
-            empty = pa.table({self.status_column: pa.array([], pa.string()),
-                              self.error_column: pa.array([], pa.string())})
-            self.write(ChunkResult(empty.drop([self.status_column, self.error_column]),
-                                   triangulate_many([]), wkb=[]))
+            self.write(ChunkResult(_empty_attributes(), None, [], [], wkb=[]))
         self.writer.close()
 
 
-def _geometry_json(batch, i, geometry_collection):
+def _geometry_json(batch, i, geometry_collection, status):
     """The triangles of polygon i as a GeoJSON geometry (exact floats), or None."""
-    if batch.status[i] != Status.OK:
+    if status != "ok":
         return None
     triangles = batch.triangles[batch.triangle_offsets[i]:batch.triangle_offsets[i + 1]]
     corners = batch.vertices[np.concatenate([triangles, triangles[:, :1]], axis=1)].tolist()
@@ -331,12 +303,11 @@ def _geometry_json(batch, i, geometry_collection):
 
 def _feature_lines(self, result):
     rows = result.attributes.to_pylist()
-    statuses, messages = _statuses(result.batch), _messages(result.batch)
     for i, row in enumerate(rows):
-        row[self.status_column] = statuses[i]
-        row[self.error_column] = messages[i]
-        feature = {"type": "Feature", "properties": row,
-                   "geometry": _geometry_json(result.batch, i, self.geometry_collection)}
+        row[self.status_column] = result.statuses[i]
+        row[self.error_column] = result.messages[i]
+        geometry = _geometry_json(result.batch, i, self.geometry_collection, result.statuses[i])
+        feature = {"type": "Feature", "properties": row, "geometry": geometry}
         yield json.dumps(feature, default=str, allow_nan=False)
 
 
@@ -369,7 +340,7 @@ class GeoJSONSink(_Sink):
 
     def close(self):
         if not hasattr(self, "handle"):
-            self.write(ChunkResult(_empty_attributes(), triangulate_many([])))
+            self.write(ChunkResult(_empty_attributes(), None, [], []))
         self.handle.write("\n]}\n")
         self.handle.close()
 
@@ -389,25 +360,35 @@ class NpzSink(_Sink):
 
     def __init__(self, *args):
         super().__init__(*args)
-        self.parts = []
+        self.parts, self.messages = [], []
 
     def write(self, result):
         self.parts.append(result.batch)
+        self.messages.extend(m or "" for m in result.messages)
 
     def close(self):
-        from .batch import _offsets
-        parts = self.parts or [triangulate_many([])]
+        parts = self.parts
         vertex_base = np.cumsum([0] + [len(b.vertices) for b in parts])
         arrays = {
-            "vertices": np.concatenate([b.vertices for b in parts]).reshape(-1, 2),
-            "triangles": np.concatenate([b.triangles + base for b, base in zip(parts, vertex_base)]).reshape(-1, 3),
-            "vertex_offsets": _offsets(np.concatenate([np.diff(b.vertex_offsets) for b in parts])),
-            "triangle_offsets": _offsets(np.concatenate([np.diff(b.triangle_offsets) for b in parts])),
-            "n_input": np.concatenate([b.n_input for b in parts]).astype(np.int64),
-            "status": np.concatenate([b.status for b in parts]).astype(np.int8),
-            "error": np.array([m or "" for b in parts for m in _messages(b)], dtype=str),
+            "vertices": _stack([b.vertices for b in parts], (0, 2), np.float64),
+            "triangles": _stack([b.triangles + base for b, base in zip(parts, vertex_base)],
+                                (0, 3), np.int64),
+            "vertex_offsets": _offsets([np.diff(b.vertex_offsets) for b in parts]),
+            "triangle_offsets": _offsets([np.diff(b.triangle_offsets) for b in parts]),
+            "n_input": _stack([b.n_input for b in parts], (0,), np.int64),
+            "status": _stack([b.status for b in parts], (0,), np.int8),
+            "error": np.array(self.messages, dtype=str),
         }
         try:
             np.savez_compressed(self.path, **arrays)
         except OSError as exc:
             raise InputError(f"cannot write ({exc.strerror or exc})", where=self.path) from None
+
+
+def _stack(arrays, empty_shape, dtype):
+    return np.concatenate(arrays).astype(dtype) if arrays else np.zeros(empty_shape, dtype=dtype)
+
+
+def _offsets(sizes):
+    sizes = _stack(sizes, (0,), np.int64)
+    return np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
