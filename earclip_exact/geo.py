@@ -29,7 +29,8 @@ def triangulate(data, *, fill_rule=None, refine=False, method=None, threads=None
         For a GeoDataFrame, keep its other columns (default); else only the new ones.
     status_column, error_column : str
         Names of the two new columns: the status (``"ok"``, ``"rejected"``, ``"input_error"``,
-        ``"missing"``) and the error message (None where there is none).
+        ``"missing"``) and the error message (missing, NaN, where there is none); both of
+        pandas' string dtype, so that they go to Parquet as strings.
 
     Returns
     -------
@@ -71,8 +72,8 @@ def triangulate(data, *, fill_rule=None, refine=False, method=None, threads=None
                 raise InputError(f"the frame already has a column {column!r}; choose another "
                                  f"name with status_column= / error_column=")
         columns = {c: data[c] for c in data.columns if c != name}
-    columns[status_column] = pd.Series(status, index=series.index, dtype=object)
-    columns[error_column] = pd.Series(errors, index=series.index, dtype=object)
+    columns[status_column] = pd.Series(status, index=series.index, dtype="str")
+    columns[error_column] = pd.Series(errors, index=series.index, dtype="str")  # NaN: no error
     geometry = geopandas.GeoSeries(batch.to_shapely(geometry_collection), index=series.index,
                                    crs=series.crs, name=name)
     columns[name] = geometry

@@ -53,7 +53,7 @@ def assert_same_frame(got, want):
     assert got.index.equals(want.index) and got.crs == want.crs
     assert list(got.columns) == list(want.columns)
     assert got["status"].tolist() == want["status"].tolist()
-    assert got["error"].tolist() == want["error"].tolist()
+    assert got["error"].fillna("").tolist() == want["error"].fillna("").tolist()
     assert got["id"].tolist() == want["id"].tolist()
     for a, b in zip(got.geometry.values, want.geometry.values):
         assert (a is None and b is None) or shapely.equals_exact(a, b, tolerance=0)

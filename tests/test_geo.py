@@ -4,6 +4,7 @@ import pytest
 
 geopandas = pytest.importorskip("geopandas")
 shapely = pytest.importorskip("shapely")
+pandas = pytest.importorskip("pandas")
 
 from earclip_exact import geo  # noqa: E402
 from earclip_exact.batch import triangulate_many  # noqa: E402
@@ -34,7 +35,7 @@ def test_frame_keeps_index_crs_and_columns():
     assert "rejected" in out["status"].tolist()
     for i, (got, want) in enumerate(zip(out.geometry.values, batch.to_shapely())):
         assert (got is None and want is None) or shapely.equals_exact(got, want, tolerance=0)
-        assert (out["error"].iloc[i] is None) == (i not in batch.errors)
+        assert pandas.isna(out["error"].iloc[i]) == (i not in batch.errors)
     rejected = out[out["status"] == "rejected"]
     assert all("winding number" in message for message in rejected["error"])
 
