@@ -45,7 +45,7 @@ def city_ragged(count, seed=0, invalid=0.001):
             u = draws[j]
             rings = _footprint(u, KINDS[kinds[j]], x[j], y0, widths[j], depths[j], left, right)
             if u[7] < invalid:
-                rings = [_bow_tie(rings[0])]
+                rings = [_bow_tie(x[j], y0, widths[j], depths[j])]
             for ring in rings:
                 blocks.extend(ring)
                 blocks.append(ring[0])  # closed
@@ -131,8 +131,6 @@ def _wall_points(outer, right, right_top, left, left_top, w):
     return out
 
 
-def _bow_tie(ring):
-    """Swap two neighbouring corners: the ring crosses itself."""
-    ring = list(ring)
-    ring[1], ring[2] = ring[2], ring[1]
-    return ring
+def _bow_tie(x0, y0, w, d):
+    """The building's box with two corners swapped: its two diagonals cross at the centre."""
+    return [(x0, y0), (x0 + w, y0 + d), (x0 + w, y0), (x0, y0 + d)]
