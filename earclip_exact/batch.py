@@ -198,8 +198,8 @@ def triangulate_many(polygons, *, fill_rule=None, refine=False, method=None, thr
     options = {"fill_rule": fill_rule, "refine": refine}
     if method is not None:
         options["method"] = method
-    plan = _plan(polygons)
     native = fill_rule is None and not refine and method is None
+    plan = _plan(polygons, native)
     return _run(plan, options, native, threads)
 
 
@@ -224,12 +224,13 @@ class _Plan:
         self.polygon_offsets = np.zeros(1, dtype=np.int64)
 
 
-def _plan(polygons):
+def _plan(polygons, for_core):
+    """The plan for a batch; ``for_core=False`` skips the ragged layout nobody will read."""
     ragged = _as_ragged_tuple(polygons)
     if ragged is not None:
         return _plan_ragged(*ragged)
     if _is_shapely_array(polygons):
-        return _plan_shapely(np.asarray(polygons, dtype=object))
+        return _plan_shapely(np.asarray(polygons, dtype=object), for_core)
     if isinstance(polygons, (str, bytes, dict)) or not hasattr(polygons, "__len__"):
         if hasattr(polygons, "__iter__") and not isinstance(polygons, (str, bytes, dict)):
             polygons = list(polygons)
@@ -237,8 +238,8 @@ def _plan(polygons):
             raise InputError(f"expected a sequence of polygons, got {type(polygons).__name__}")
     items = list(polygons)
     if items and all(_is_shapely(g) or g is None for g in items) and any(_is_shapely(g) for g in items):
-        return _plan_shapely(_object_array(items))
-    return _plan_sequence(items)
+        return _plan_shapely(_object_array(items), for_core)
+    return _plan_sequence(items, for_core)
 
 
 def _object_array(items):
@@ -258,13 +259,15 @@ def _is_shapely_array(obj):
     return type(obj).__name__ == "GeoSeries" or type(obj).__name__ == "GeometryArray"
 
 
-def _plan_sequence(items):
+def _plan_sequence(items, for_core):
     """Lists of rings, GeoJSON and the rest: read each by ``read_polygon``, keep the float64 ones."""
     plan = _Plan(len(items), items.__getitem__)
     blocks, ring_sizes, polygon_rings, chosen = [], [], [], []
     for i, item in enumerate(items):
         if _is_missing(item):
             plan.missing[i] = True
+            continue
+        if not for_core:
             continue
         try:
             polygon = read_polygon(item)
@@ -309,7 +312,7 @@ def _offsets(sizes):
     return out
 
 
-def _plan_shapely(geometries):
+def _plan_shapely(geometries, for_core):
     """A numpy array of shapely geometries: Polygons (and one-part MultiPolygons) go ragged."""
     import shapely
     count = len(geometries)
@@ -318,6 +321,8 @@ def _plan_shapely(geometries):
         return plan
     type_id = shapely.get_type_id(geometries)
     plan.missing = (type_id < 0) | shapely.is_empty(geometries)
+    if not for_core:
+        return plan
     polygonal = ~plan.missing & ((type_id == 3) | ((type_id == 6) & (shapely.get_num_geometries(geometries) == 1)))
     chosen = np.flatnonzero(polygonal)
     if len(chosen) == 0:
