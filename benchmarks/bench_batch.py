@@ -22,7 +22,6 @@ the same sample of mapbox_earcut's output judged by the validator, for compariso
 """
 import argparse
 import os
-import resource
 import sys
 import tempfile
 import time
@@ -42,8 +41,8 @@ def parse_args(argv=None):
     p.add_argument("--threads", type=int, nargs="+", default=[1, 2], help="thread counts (1 2)")
     p.add_argument("--workers", type=int, nargs="*", default=[1, 2],
                    help="Dask worker processes (1 2); none to skip Dask")
-    p.add_argument("--partition", type=int, default=20000,
-                   help="GeoParquet row group / Dask partition, in polygons (default 20000)")
+    p.add_argument("--partition", type=int, default=12500,
+                   help="GeoParquet row group / Dask partition, in polygons (default 12500)")
     p.add_argument("--font", default=None, help="a TrueType font (default DejaVuSans.ttf)")
     p.add_argument("--glyph-limit", type=int, default=None, help="at most this many glyph polygons")
     p.add_argument("--no-glyphs", action="store_true", help="the city only")
@@ -111,8 +110,27 @@ def check_sample(geometries, batch, mapbox, sample, seed):
     return differences, judged, ours_good, theirs_good
 
 
-def peak_rss_mb():
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+def start_rss_sampler(dask_worker):
+    """On a worker: sample its resident memory every 20 ms; return the current RSS in MB."""
+    import threading
+
+    import psutil
+    process = psutil.Process()
+    dask_worker.earclip_peak_rss = process.memory_info().rss
+
+    def sample():
+        while not getattr(dask_worker, "earclip_stop", False):
+            dask_worker.earclip_peak_rss = max(dask_worker.earclip_peak_rss, process.memory_info().rss)
+            time.sleep(0.02)
+
+    threading.Thread(target=sample, daemon=True).start()
+    return dask_worker.earclip_peak_rss / 2 ** 20
+
+
+def stop_rss_sampler(dask_worker):
+    """On a worker: stop sampling; return the peak resident memory seen, in MB."""
+    dask_worker.earclip_stop = True
+    return dask_worker.earclip_peak_rss / 2 ** 20
 
 
 def run_dask(geometries, workers, partition, batch):
@@ -137,10 +155,10 @@ def run_dask(geometries, workers, partition, batch):
             with LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
                               host="127.0.0.1", dashboard_address=":0") as cluster, \
                     Client(cluster) as client:
-                base = client.run(peak_rss_mb)
+                base = client.run(start_rss_sampler)
                 lazy = dask_triangulate(dask_geopandas.read_parquet(source, split_row_groups=True))
                 seconds, _ = timed(lambda: lazy.to_parquet(target))
-                peaks = client.run(peak_rss_mb)
+                peaks = client.run(stop_rss_sampler)
             got = geopandas.read_parquet(target).sort_values("id")
             differences = int(np.sum(shapely.to_wkb(got.geometry.values) != want))
             rows.append((count, seconds, differences, max(base.values()), max(peaks.values()),
@@ -211,8 +229,9 @@ def main(argv=None):
             table.append(("city", f"Dask, {count} worker{'s' * (count > 1)}", args.count / seconds,
                           seconds, speedup))
             notes.append(f"Dask {count} worker(s), {parts} partitions of {args.partition}: "
-                         f"{differences} differences from triangulate_many; worker peak RSS "
-                         f"{peak:.0f} MB (at start {base:.0f} MB) for partitions of about "
+                         f"{differences} differences from triangulate_many; worker peak resident "
+                         f"memory {peak:.0f} MB ({peak - base:.0f} MB above its {base:.0f} MB at the "
+                         f"start) for partitions of about "
                          f"{partition_mb:.1f} MB (input and output WKB)")
     if not args.no_glyphs:
         from glyphs import default_font, glyph_polygons

@@ -131,17 +131,23 @@ class TriangulationBatch:
         """
         import shapely
         count = len(self)
-        corners = self.vertices[self.triangles]  # (M, 3, 2)
-        rings = np.concatenate([corners, corners[:, :1]], axis=1)  # closed: (M, 4, 2)
-        parts = shapely.polygons(rings)
-        owner = np.repeat(np.arange(count), np.diff(self.triangle_offsets))
-        make = shapely.geometrycollections if geometry_collection else shapely.multipolygons
-        empty = shapely.from_wkt("GEOMETRYCOLLECTION EMPTY" if geometry_collection
-                                 else "MULTIPOLYGON EMPTY")
-        out = np.full(count, None, dtype=object)
-        out[self.status == Status.OK] = empty
-        if len(parts):
-            make(parts, indices=owner, out=out)
+        closed = np.concatenate([self.triangles, self.triangles[:, :1]], axis=1)  # (M, 4)
+        coords = self.vertices[closed.reshape(-1)]
+        m = len(self.triangles)
+        if geometry_collection:
+            parts = shapely.polygons(coords.reshape(m, 4, 2))
+            owner = np.repeat(np.arange(count), np.diff(self.triangle_offsets))
+            out = np.full(count, None, dtype=object)
+            out[self.status == Status.OK] = shapely.from_wkt("GEOMETRYCOLLECTION EMPTY")
+            if m:
+                shapely.geometrycollections(parts, indices=owner, out=out)
+            return out
+        # One vectorized call: each triangle a one-ring part of its polygon's MultiPolygon.
+        out = shapely.from_ragged_array(
+            shapely.GeometryType.MULTIPOLYGON, coords.reshape(-1, 2),
+            (np.arange(0, 4 * m + 1, 4, dtype=np.int64), np.arange(m + 1, dtype=np.int64),
+             self.triangle_offsets))
+        out[self.status != Status.OK] = None
         return out
 
     def __repr__(self):
