@@ -163,7 +163,8 @@ def triangulate_many(polygons, *, fill_rule=None, refine=False, method=None, thr
     ----------
     polygons : sequence, numpy array of shapely geometries, or ragged arrays
         A sequence of anything ``triangulate`` accepts (lists of rings, GeoJSON mappings, shapely
-        geometries; None for a missing polygon); a numpy array (or GeoSeries) of shapely
+        geometries; None for a missing polygon); a GeoJSON FeatureCollection (its features, a
+        Feature without a geometry being missing); a numpy array (or GeoSeries) of shapely
         geometries; or shapely's ragged arrays, ``(coords, ring_offsets, polygon_offsets)`` or
         ``shapely.to_ragged_array``'s ``(GeometryType.POLYGON, coords, (ring_offsets,
         polygon_offsets))`` (MULTIPOLYGON too): coords ``(N, 2)``, ring offsets into coords,
@@ -237,6 +238,11 @@ def _plan(polygons, for_core):
         return _plan_ragged(*ragged)
     if _is_shapely_array(polygons):
         return _plan_shapely(np.asarray(polygons, dtype=object), for_core)
+    if isinstance(polygons, dict) and polygons.get("type") == "FeatureCollection":
+        features = polygons.get("features")
+        if not isinstance(features, list):
+            raise InputError("a GeoJSON FeatureCollection without a list of features")
+        polygons = features
     if isinstance(polygons, (str, bytes, dict)) or not hasattr(polygons, "__len__"):
         if hasattr(polygons, "__iter__") and not isinstance(polygons, (str, bytes, dict)):
             polygons = list(polygons)

@@ -205,6 +205,11 @@ def test_geojson_and_missing_features():
                                       Status.INPUT_ERROR]
     assert_batch_matches(result, [expected(square), expected(two), expected(feature), None,
                                   expected(point)])
+    collection = {"type": "FeatureCollection", "features": polygons}
+    assert_batch_matches(triangulate_many(collection), [expected(square), expected(two),
+                                                        expected(feature), None, expected(point)])
+    with pytest.raises(InputError):
+        triangulate_many({"type": "FeatureCollection"})
 
 
 @pytest.mark.filterwarnings("ignore:invalid value encountered:RuntimeWarning")
