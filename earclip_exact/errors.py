@@ -28,7 +28,7 @@ class InputError(EarclipError, ValueError):
         self._message = message
         super().__init__(f"{where}: {message}" if where else message)
 
-    def __reduce__(self):  # so that errors cross process boundaries (Dask, process pools) intact
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:  # errors cross processes (Dask) intact
         return self.__class__, (self._message, self.where)
 
 
@@ -81,7 +81,7 @@ class InvalidPolygonError(EarclipError, ValueError):
             + (f"; rings {list(self.rings)}" if self.rings else "")
             + (f"; edges (ring, edge) {list(self.edges)[:6]}" if self.edges else ""))
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
         return self.__class__, (self.reason, self.witness, self.winding, self.rings, self.edges)
 
 
@@ -100,7 +100,7 @@ class TriangulationDefectError(EarclipError, ValueError):
         self.defect = defect
         super().__init__(str(defect))
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
         return self.__class__, (self.defect,)
 
 

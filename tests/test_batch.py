@@ -154,7 +154,7 @@ SQUARE_WITH_HOLE = [[(0, 0), (4, 0), (4, 4), (0, 4)], [(1, 1), (1, 2), (2, 2)]]
 
 @pytest.mark.parametrize("options", [
     {"fill_rule": "evenodd"}, {"fill_rule": "nonzero"}, {"refine": True},
-    {"fill_rule": "negative", "refine": True}])
+    {"fill_rule": "negative", "refine": True}, {"method": "monotone"}, {"method": "earclip"}])
 @pytest.mark.parametrize("threads", [1, 2])
 def test_other_options_go_polygon_by_polygon(options, threads):
     polygons = [BOW_TIE, PENTAGRAM, SQUARE_WITH_HOLE, None, load("dude"), [[(0, 0), (1, "x")]]] * 40
