@@ -10,7 +10,7 @@ import sys
 
 from ..errors import EarclipError, InvalidPolygonError, TriangulationDefectError
 
-COMMANDS = ("demo", "triangulate", "validate", "render", "compare", "fuzz")
+COMMANDS = ("demo", "triangulate", "triangulate_many", "validate", "render", "compare", "fuzz")
 DELEGATED = ("compare", "fuzz")  # commands with their own command line, handed their arguments
 EXIT_CODES = """exit codes:
   0  success, or a valid triangulation
