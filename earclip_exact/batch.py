@@ -205,9 +205,9 @@ def triangulate_many(polygons, *, fill_rule=None, refine=False, method=None, thr
     options = {"fill_rule": fill_rule, "refine": refine}
     if method is not None:
         options["method"] = method
-    native = fill_rule is None and not refine and method is None
+    native = fill_rule is None and not refine
     plan = _plan(polygons, native)
-    return _run(plan, options, native, threads)
+    return _run(plan, options, native, threads, method or "auto")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -464,7 +464,7 @@ def _plan_ragged(coords, ring_offsets, polygon_offsets, part_offsets=None):
 # ---------------------------------------------------------------------------------------------
 # Running the plan and putting the columns together.
 
-def _run(plan, options, native, threads):
+def _run(plan, options, native, threads, method="auto"):
     count = plan.count
     status = np.full(count, Status.MISSING, dtype=np.int8)
     vertex_counts = np.zeros(count, dtype=np.int64)
@@ -476,8 +476,10 @@ def _run(plan, options, native, threads):
     to_python = np.ones(count, dtype=bool)
     to_python[plan.missing] = False
     if native and len(plan.ragged):
-        local, local_offsets, core_status = _many_f64()(
-            plan.coords, plan.ring_offsets, plan.polygon_offsets, threads)
+        many = _many_f64()
+        arguments = (plan.coords, plan.ring_offsets, plan.polygon_offsets, threads)
+        local, local_offsets, core_status = (many(*arguments) if many is _fallback_many_f64
+                                             else many(*arguments, method=method))
         local = np.asarray(local, dtype=np.int64).reshape(-1, 3)
         local_offsets = np.asarray(local_offsets, dtype=np.int64)
         done = np.asarray(core_status) == 0
