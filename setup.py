@@ -39,6 +39,8 @@ EXTENSIONS = [
     extension("earclip_exact.triangulator._core", ["earclip_exact/triangulator/csrc/_core.cpp"],
               ["predicates/csrc/shewchuk.hpp"]
               + sorted(str(p) for p in Path("earclip_exact/triangulator/csrc").glob("*.hpp"))),
+    extension("earclip_exact.validator._vcore", ["earclip_exact/validator/csrc/_vcore.cpp"],
+              ["predicates/csrc/shewchuk.hpp", "earclip_exact/validator/csrc/certify.hpp"]),
 ]
 
 setup(ext_modules=EXTENSIONS)

@@ -5,10 +5,11 @@ import os
 import pytest
 
 PACKAGE = os.path.join(os.path.dirname(__file__), "..", "earclip_exact")
-MINE = ["validator/__init__.py", "validator/validation.py", "validator/inputs.py", "validator/chain.py",
+MINE = ["validator/__init__.py", "validator/validation.py", "validator/compiled.py", "validator/inputs.py",
+        "validator/chain.py",
         "validator/geometry.py", "validator/wellformed.py", "io/render.py",
         "peers/compare.py", "cli/validate.py", "cli/render.py"]
-ALLOWED_LOCAL = {"errors", "io", "formats", "validator", "validation", "inputs", "chain", "geometry",
+ALLOWED_LOCAL = {"errors", "io", "formats", "validator", "validation", "compiled", "_vcore", "inputs", "chain", "geometry",
                  "wellformed", "render", "validate"}
 ALLOWED_TOP = {"numpy", "predicates", "earclip_exact"}
 PEERS = {"mapbox_earcut", "earcut", "triangle", "shapely", "manifold3d"}  # compare.py's workers only
@@ -39,3 +40,14 @@ def test_imports_follow_the_graph(name):
         else:
             assert top in stdlib or top == "numpy" or (name == "peers/compare.py" and top in PEERS), \
                 f"{name} imports {module}"
+
+
+def test_compiled_validator_includes_only_the_predicates():
+    """validator/csrc includes its own headers, shewchuk.hpp and the standard library only."""
+    import re
+    folder = os.path.join(PACKAGE, "validator", "csrc")
+    own = set(os.listdir(folder))
+    for name in sorted(own):
+        text = open(os.path.join(folder, name), encoding="utf-8").read()
+        for header in re.findall(r'#include\s+"([^"]+)"', text):
+            assert header in own or header == "shewchuk.hpp", f"{name} includes {header}"

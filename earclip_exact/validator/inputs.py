@@ -197,11 +197,27 @@ def _coordinate_triples(triangles, where):
                          "(m, 3, 2) coordinates", where) from None
 
 
-def build_problem(rings, triangles, vertices=None):
-    """Read and number the whole input: see the module docstring."""
+@dataclass
+class RawInput:
+    """The input read and checked but not numbered: rings, the extra vertex rows, corner indices.
+
+    ``triangles`` index the ring rows (concatenated) when ``extra`` is None, else the rows of
+    ``extra`` (the given ``vertices``, or the corners of triangles given as coordinates).
+    """
+
+    rings: list                 # Coordinates per ring
+    extra: Coordinates          # or None
+    triangles: np.ndarray       # (m, 3) int64
+
+    @property
+    def float_exact(self):
+        return all(c.exact is None for c in self.rings) and (self.extra is None or self.extra.exact is None)
+
+
+def read_input(rings, triangles, vertices=None):
+    """Read and check the whole input (RawInput); raise InputError on anything unusable."""
     ring_coords = read_rings(rings)
-    sizes = [len(c.xy) for c in ring_coords]
-    n_rows = sum(sizes)
+    n_rows = sum(len(c.xy) for c in ring_coords)
     extra = None
     if vertices is not None:
         extra = read_coordinates(vertices, "vertices")
@@ -212,6 +228,19 @@ def build_problem(rings, triangles, vertices=None):
         form, tri = read_triangles(triangles, n_rows)
         if form == "coordinates":
             extra, tri = tri, np.arange(len(tri.xy), dtype=np.int64).reshape(-1, 3)
+    return RawInput(ring_coords, extra, tri)
+
+
+def build_problem(rings, triangles, vertices=None):
+    """Read and number the whole input: see the module docstring."""
+    return number_input(read_input(rings, triangles, vertices))
+
+
+def number_input(raw):
+    """The Problem of a RawInput: distinct points numbered, rings and triangles as point ids."""
+    ring_coords, extra, tri = raw.rings, raw.extra, raw.triangles
+    sizes = [len(c.xy) for c in ring_coords]
+    n_rows = sum(sizes)
     parts = ring_coords + ([extra] if extra is not None else [])
     all_xy = np.concatenate([c.xy for c in parts]) if parts else np.zeros((0, 2))
     exact = None

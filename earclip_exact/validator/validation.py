@@ -66,7 +66,8 @@ from .chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
 from .geometry import (beside, boxes, centroid_point, coverage_at, filled_boundary, find_ill_formed,
                                 orient_rows,
                                 on_region_boundary, overlapping_pairs, points_inside_edges, ring_orientations, winding_at)
-from .inputs import build_problem, with_points
+from .compiled import PROVEN, certify_raw
+from .inputs import number_input, read_input, with_points
 from .wellformed import a_proper_crossing, prove_well_formed
 
 FILL_RULES = {  # which winding numbers a fill rule fills
@@ -301,8 +302,30 @@ def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=N
         if fill_rule not in FILL_RULES or not isinstance(fill_rule, str):
             raise InputError(f"unknown fill rule {fill_rule!r}; expected one of {', '.join(FILL_RULES)}",
                              "fill_rule")
-    problem = build_problem(rings, triangles, vertices)
-    return Validation(problem, allow_steiner, fill_rule).run()
+    raw = read_input(rings, triangles, vertices)
+    if fill_rule is None and raw.float_exact:
+        status, t_junctions, missing = certify_raw(raw)
+        if status == PROVEN:
+            return proven_report(input_rows(raw), len(raw.triangles), t_junctions, missing)
+    return Validation(number_input(raw), allow_steiner, fill_rule).run()
+
+
+def input_rows(raw):
+    """The (n, 2) float64 input vertices of a RawInput, ring by ring."""
+    return np.concatenate([c.xy for c in raw.rings]) if raw.rings else np.zeros((0, 2))
+
+
+def proven_report(xy, n_triangles, t_junctions, missing):
+    """The report of a triangulation the compiled path proved valid.
+
+    `xy`: the input rows; `t_junctions`: (input row, triangle edge 3 t + k) pairs; `missing`:
+    input rows of unused vertices on the region's boundary.
+    """
+    point = lambda row: (Fraction(float(xy[row, 0])), Fraction(float(xy[row, 1])))
+    found = sorted(t_junctions, key=lambda re: (re[1], float(xy[re[0], 0]), float(xy[re[0], 1])))
+    junctions = [TJunction("t_junction", row, point(row), e // 3, e % 3) for row, e in found]
+    conforming = not junctions and not missing
+    return ValidationReport(True, conforming, [], [], junctions, Fraction(0), [], sorted(missing), n_triangles)
 
 
 class Validation:
