@@ -16,9 +16,9 @@ number of clockwise ones (winding numbers add over chains, and a triangle winds 
 its interior, 0 outside). The validator checks
 
 1. every triangle is counter-clockwise with positive area (exact ``orient2d``);
-2. no two triangles have intersecting interiors (an exact separating-axis test on candidate pairs
-   from bounding boxes; or, when 1 and 3 hold, the equivalent statement that w is 0 or 1, see
-   below);
+2. no two triangles have intersecting interiors (the sweep below; or an exact separating-axis
+   test on candidate pairs from bounding boxes; or, when 1 and 3 hold, the equivalent statement
+   that w is 0 or 1, see below);
 3. dT - B vanishes as a 1-chain: on every supporting line (an exact rational key), the signed
    multiplicities of all segments on it sum to zero on every elementary interval between the
    endpoints lying on that line. Segments with the same two endpoints are cancelled first, by
@@ -30,6 +30,36 @@ formed, and the triangles cover exactly {w = 1}, with disjoint interiors -- they
 Conversely a tiling gives cov = 1 on {w = 1} and 0 elsewhere, i.e. cov = w off the segments, and
 two chains whose winding numbers agree everywhere are equal (the jump of the winding number
 across a segment is its multiplicity), so 3 holds.
+
+The compiled proof (``compiled``, C++ in ``csrc/certify.hpp``)
+------------------------------------------------------------------
+For float coordinates in Shewchuk's safe domain (each 0 or 2**-200 <= |v| <= 2**200, where his
+orient2d is exact) a single sweep proves 1-3 together in O(n log n) time and O(n) memory, or says
+that it cannot; then the exact path below decides. It never refutes: it can make a validation
+faster, never change its verdict. The segments are the triangle edges and the oriented ring
+edges, merged by point id, each with its triangle multiplicity t and boundary multiplicity b.
+The sweep line is x + e*y = const (e infinitely small), so no segment is parallel to it, and
+"above" a segment means on its left, directed from its lexicographically smaller end.
+
+* Pieces. A point lying inside an active segment splits it there; segments leaving one point
+  along one ray are merged into the shortest (counts summed), the rest going on from its end.
+  So the pieces are exactly the elementary intervals of 3, and checking t == b on each piece is
+  check 3. A proper crossing of two pieces stops the proof (Shamos-Hoey: at the leftmost
+  crossing, two of the pieces through it were neighbours in the status since they last became
+  neighbours, and every pair that becomes neighbours is tested exactly). Before the leftmost
+  crossing the status is consistently ordered, so every point lying inside a piece is found.
+* Coverage. Crossing a piece upward changes cov by its t (a counter-clockwise triangle lies on
+  the left of its edges directed forward and on the right of those directed backward). The value
+  just above each piece is cov just below it (the value above its lower neighbour, or 0) plus t,
+  fixed when the piece is inserted; it stays right while the piece is active, because at every
+  point the t of the pieces ending there and of those starting there sum to the same value (each
+  triangle with a corner there contributes equally to both, and a split piece to both halves).
+  Every point on no segment lies just above some piece, or below all of them (cov = 0), so
+  checking 0 <= cov <= 1 above every piece is check 2 for all triangles at once.
+* Orientation (check 1) is orient2d per triangle; the ring orientations are the exact signs of
+  their areas, summed as expansions (Two_Product, Grow_Expansion_Zeroelim).
+The same sweep lists the T-junctions and the unused input vertices on the region's boundary
+(the points where pieces with b != 0 meet), as the exact path does.
 
 In the same situation (1 and 3), 2 is equivalent to w <= 1, a property of the rings alone. It is
 proven fastest by asking the coverage count (= w) just beside one piece of every chain of ring
