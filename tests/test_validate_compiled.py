@@ -134,9 +134,9 @@ def test_outside_the_safe_domain_the_exact_path_decides():
 
 def test_the_binding_checks_every_range():
     xy = np.zeros(8)
-    good = dict(point_offsets=[0, 4], input_ends=[4], ring_offsets=[0, 4], polygon_rings=[0, 1],
+    good = dict(point_offsets=[0, 4], input_ends=[4], ring_ends=[4], polygon_rings=[0, 1],
                 triangles=[0, 1, 2], triangle_offsets=[0, 1], corner_lo=[0], corner_hi=[4])
-    for key, bad in (("point_offsets", [0, 5]), ("input_ends", [5]), ("ring_offsets", [0, 9]),
+    for key, bad in (("point_offsets", [0, 5]), ("input_ends", [5]), ("ring_ends", [9]),
                      ("polygon_rings", [0, 2]), ("triangle_offsets", [0, 2]), ("corner_hi", [5]),
                      ("corner_lo", [-1])):
         args = dict(good, **{key: bad})

@@ -5,11 +5,11 @@ import os
 import pytest
 
 PACKAGE = os.path.join(os.path.dirname(__file__), "..", "earclip_exact")
-MINE = ["validator/__init__.py", "validator/validation.py", "validator/compiled.py", "validator/inputs.py",
+MINE = ["validator/__init__.py", "validator/validation.py", "validator/compiled.py", "validator/many.py", "validator/inputs.py",
         "validator/chain.py",
         "validator/geometry.py", "validator/wellformed.py", "io/render.py",
         "peers/compare.py", "cli/validate.py", "cli/render.py"]
-ALLOWED_LOCAL = {"errors", "io", "formats", "validator", "validation", "compiled", "_vcore", "inputs", "chain", "geometry",
+ALLOWED_LOCAL = {"errors", "io", "formats", "validator", "validation", "compiled", "_vcore", "many", "inputs", "chain", "geometry",
                  "wellformed", "render", "validate"}
 ALLOWED_TOP = {"numpy", "predicates", "earclip_exact"}
 PEERS = {"mapbox_earcut", "earcut", "triangle", "shapely", "manifold3d"}  # compare.py's workers only

@@ -1,12 +1,15 @@
 """The validator: decides exactly whether triangles tile the region of rings (``validation``, whose
 docstring holds the soundness argument), with its own input reading (``inputs``), the 1-chain of
-triangle edges minus the boundary (``chain``), exact geometry and witnesses (``geometry``) and the
-linear proof that w <= 1 (``wellformed``).
+triangle edges minus the boundary (``chain``), exact geometry and witnesses (``geometry``), the
+linear proof that w <= 1 (``wellformed``), the compiled proof (``compiled``, the glue of the
+extension ``_vcore`` built from ``csrc/``, which includes only ``predicates/csrc/shewchuk.hpp``)
+and the batch form (``many``).
 
 May import only: ``predicates``' public API, ``earclip_exact.errors``, numpy and the standard
 library. It shares no code with the triangulator, so that a bug in one cannot hide a bug in the
 other (``tests/test_import_graph.py`` checks it).
 """
+from .many import validate_many
 from .validation import ValidationReport, check_triangulation, is_valid_triangulation, validate
 
-__all__ = ["ValidationReport", "check_triangulation", "is_valid_triangulation", "validate"]
+__all__ = ["ValidationReport", "check_triangulation", "is_valid_triangulation", "validate", "validate_many"]

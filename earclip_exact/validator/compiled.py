@@ -26,7 +26,7 @@ def available():
     return _vcore is not None
 
 
-def certify(xy, point_offsets, input_ends, ring_offsets, polygon_rings, triangles, triangle_offsets,
+def certify(xy, point_offsets, input_ends, ring_ends, polygon_rings, triangles, triangle_offsets,
             corner_lo, corner_hi):
     """(status, t_junctions, missing); see ``_vcore.certify`` for the layout.
 
@@ -40,7 +40,7 @@ def certify(xy, point_offsets, input_ends, ring_offsets, polygon_rings, triangle
     as64 = lambda a: np.ascontiguousarray(a, dtype=np.int64).reshape(-1)
     status, tj, missing = _vcore.certify(
         np.ascontiguousarray(xy, dtype=np.float64).reshape(-1), as64(point_offsets), as64(input_ends),
-        as64(ring_offsets), as64(polygon_rings), as64(triangles), as64(triangle_offsets), as64(corner_lo),
+        as64(ring_ends), as64(polygon_rings), as64(triangles), as64(triangle_offsets), as64(corner_lo),
         as64(corner_hi))
     return (np.frombuffer(status, dtype=np.int8), np.frombuffer(tj, dtype=np.int64).reshape(-1, 3),
             np.frombuffer(missing, dtype=np.int64).reshape(-1, 2))
@@ -56,10 +56,10 @@ def certify_raw(raw):
     parts = ring_xy + ([raw.extra.xy] if raw.extra is not None else [])
     xy = np.concatenate(parts) if parts else np.zeros((0, 2))
     n_input = int(sizes.sum())
-    ring_offsets = np.concatenate([[0], np.cumsum(sizes)])
+    ring_ends = np.cumsum(sizes)
     lo = n_input if raw.extra is not None else 0
     hi = len(xy) if raw.extra is not None else n_input
     tri = raw.triangles
-    status, tj, missing = certify(xy, [0, len(xy)], [n_input], ring_offsets, [0, len(sizes)], tri,
+    status, tj, missing = certify(xy, [0, len(xy)], [n_input], ring_ends, [0, len(sizes)], tri,
                                   [0, len(tri)], [lo], [hi])
     return int(status[0]), [(int(r), int(e)) for _, e, r in tj.tolist()], missing[:, 1].tolist()

@@ -59,14 +59,15 @@ bool check_offsets(const Buffer& b, Py_ssize_t len, std::int64_t lo, std::int64_
 }
 
 PyDoc_STRVAR(certify_doc,
-             "certify(xy, point_offsets, input_ends, ring_offsets, polygon_rings, triangles,\n"
+             "certify(xy, point_offsets, input_ends, ring_ends, polygon_rings, triangles,\n"
              "        triangle_offsets, corner_lo, corner_hi) -> (status, t_junctions, missing)\n\n"
              "status: one byte per polygon p (0: proven valid; else why not proven); for proven\n"
              "polygons, t_junctions: int64 (polygon, triangle edge 3t+k, input row) triples and\n"
              "missing: int64 (polygon, row) pairs of unused input vertices on the boundary (bytes).\n"
              "xy: float64 (2K,) rows; polygon p owns rows [point_offsets[p], point_offsets[p+1]), of\n"
-             "which [point_offsets[p], input_ends[p]) are ring vertices; its rings are\n"
-             "polygon_rings[p]..polygon_rings[p+1] with rows ring_offsets[r]..ring_offsets[r+1];\n"
+             "which [point_offsets[p], input_ends[p]) are ring vertices; its rings r are\n"
+             "polygon_rings[p]..polygon_rings[p+1], laid end to end from row point_offsets[p],\n"
+             "ring r ending at row ring_ends[r] (at most input_ends[p]);\n"
              "its triangles are rows triangle_offsets[p]..triangle_offsets[p+1] of the int64 (3M,)\n"
              "triangles, a corner c meaning row corner_lo[p] + c, valid when\n"
              "0 <= c < corner_hi[p] - corner_lo[p]. All int64 arrays; checked here.");
@@ -76,9 +77,9 @@ PyObject* certify(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
         PyErr_SetString(PyExc_TypeError, "certify takes 9 arrays");
         return nullptr;
     }
-    Buffer xy, point_offsets, input_ends, ring_offsets, polygon_rings, tri, tri_offsets, corner_lo, corner_hi;
+    Buffer xy, point_offsets, input_ends, ring_ends, polygon_rings, tri, tri_offsets, corner_lo, corner_hi;
     if (!xy.read(args[0], 'd', "xy") || !point_offsets.read(args[1], 'q', "point_offsets") ||
-        !input_ends.read(args[2], 'q', "input_ends") || !ring_offsets.read(args[3], 'q', "ring_offsets") ||
+        !input_ends.read(args[2], 'q', "input_ends") || !ring_ends.read(args[3], 'q', "ring_ends") ||
         !polygon_rings.read(args[4], 'q', "polygon_rings") || !tri.read(args[5], 'q', "triangles") ||
         !tri_offsets.read(args[6], 'q', "triangle_offsets") || !corner_lo.read(args[7], 'q', "corner_lo") ||
         !corner_hi.read(args[8], 'q', "corner_hi"))
@@ -91,18 +92,20 @@ PyObject* certify(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
     const Py_ssize_t n_poly = point_offsets.count() - 1;
     if (n_poly < 0 || !check_offsets(point_offsets, n_poly + 1, 0, rows, "point_offsets out of range") ||
         !check_offsets(tri_offsets, n_poly + 1, 0, n_tri, "triangle_offsets out of range") ||
-        ring_offsets.count() < 1 ||
-        !check_offsets(ring_offsets, ring_offsets.count(), 0, rows, "ring_offsets out of range") ||
-        !check_offsets(polygon_rings, n_poly + 1, 0, ring_offsets.count() - 1, "polygon_rings out of range") ||
+        !check_offsets(polygon_rings, n_poly + 1, 0, ring_ends.count(), "polygon_rings out of range") ||
         input_ends.count() != n_poly || corner_lo.count() != n_poly || corner_hi.count() != n_poly)
         return nullptr;
-    const std::int64_t *po = point_offsets.int64s(), *ie = input_ends.int64s(), *ro = ring_offsets.int64s(),
+    const std::int64_t *po = point_offsets.int64s(), *ie = input_ends.int64s(), *re = ring_ends.int64s(),
                        *pr = polygon_rings.int64s(), *to = tri_offsets.int64s(), *lo = corner_lo.int64s(),
                        *hi = corner_hi.int64s();
     for (Py_ssize_t p = 0; p < n_poly; ++p) {
         // every range of polygon p inside its own rows: input rows, then the corner rows
         bool ok = po[p] <= ie[p] && ie[p] <= po[p + 1] && po[p] <= lo[p] && lo[p] <= hi[p] && hi[p] <= po[p + 1];
-        for (std::int64_t r = pr[p]; ok && r <= pr[p + 1]; ++r) ok = po[p] <= ro[r] && ro[r] <= ie[p];
+        std::int64_t last = po[p];  // rings end to end, inside the input rows
+        for (std::int64_t r = pr[p]; ok && r < pr[p + 1]; ++r) {
+            ok = last <= re[r] && re[r] <= ie[p];
+            last = re[r];
+        }
         if (!ok) {
             PyErr_Format(PyExc_ValueError, "polygon %zd: ranges outside its rows", p);
             return nullptr;
@@ -114,10 +117,12 @@ PyObject* certify(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
     Py_BEGIN_ALLOW_THREADS
     try {
         std::vector<std::pair<std::int64_t, std::int64_t>> tj_one;
-        std::vector<std::int64_t> missing_one;
+        std::vector<std::int64_t> missing_one, ring_offsets;
         for (Py_ssize_t p = 0; p < n_poly; ++p) {
+            ring_offsets.assign(1, po[p]);
+            ring_offsets.insert(ring_offsets.end(), re + pr[p], re + pr[p + 1]);
             evc::PolygonView view{xy.doubles() + 2 * po[p], po[p + 1] - po[p], ie[p] - po[p],
-                                  ro + pr[p], pr[p + 1] - pr[p], po[p],
+                                  ring_offsets.data(), pr[p + 1] - pr[p], po[p],
                                   tri.int64s() + 3 * to[p], to[p + 1] - to[p], lo[p] - po[p], hi[p] - po[p]};
             tj_one.clear();
             missing_one.clear();
