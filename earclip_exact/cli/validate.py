@@ -1,6 +1,12 @@
 """``earclip-exact validate POLYGON.json TRIANGLES.json [--json]``: certify or refute a triangulation.
 
-Exit 0 when the triangles tile the polygon exactly, 1 when they do not, 2 when a file is
+Also on files of many polygons: a GeoJSON FeatureCollection or a JSON list of polygons, with a
+triangles file holding one entry per polygon (a FeatureCollection as ``triangulate-many`` writes,
+triangles as MultiPolygon geometries, or a JSON list), or one file of polygons with their
+triangulations (``[{"polygon": ..., "triangles": ..., "vertices": ...}, ...]``, or features with
+``triangles`` in their properties). All of them are certified in one ``validate_many`` call.
+
+Exit 0 when the triangles tile the polygon(s) exactly, 1 when some do not, 2 when a file is
 unreadable or malformed.
 """
 import json
@@ -19,8 +25,11 @@ def add_parser(subparsers):
                     "concatenated input vertices, a flat index list, (m, 3, 2) coordinates, or "
                     "{'vertices': ..., 'triangles': ...} as written by 'earclip-exact triangulate'. "
                     "Exit 0 valid, 1 invalid, 2 unreadable input.")
-    p.add_argument("polygon", help="rings JSON or GeoJSON Polygon; '-' for stdin")
-    p.add_argument("triangles", help="triangles JSON; '-' for stdin")
+    p.add_argument("polygon", help="rings JSON or GeoJSON Polygon, or a file of many polygons "
+                                   "(FeatureCollection, JSON list); '-' for stdin")
+    p.add_argument("triangles", nargs="?",
+                   help="triangles JSON ('-' for stdin), one entry per polygon for many; left out when "
+                        "the polygon file holds the triangulations")
     p.add_argument("--json", action="store_true", help="print the full report as JSON")
     p.add_argument("--no-steiner", action="store_true",
                    help="count triangle corners that are not input vertices as defects")
@@ -33,7 +42,12 @@ def add_parser(subparsers):
 
 def load_rings(path):
     """The rings of a polygon file: earcut rings or a GeoJSON Polygon (one polygon only)."""
-    polygon = polygon_from_json(read_json(path))
+    return load_rings_document(read_json(path), path)
+
+
+def load_rings_document(document, path):
+    """The rings of a polygon document (see load_rings)."""
+    polygon = polygon_from_json(document)
     if isinstance(polygon, dict):
         if polygon.get("type") != "Polygon":
             raise InputError("validate takes one polygon; got a GeoJSON MultiPolygon", where=str(path))
@@ -75,7 +89,10 @@ def merge_exact_vertices(vertices, exact_new, where):
 
 def run(args):
     from ..validator.validation import validate
-    rings = load_rings(args.polygon)
+    document = read_json(args.polygon)
+    if args.triangles is None or holds_many(document):
+        return run_many(args, document)
+    rings = load_rings_document(document, args.polygon)
     triangles, vertices = load_triangles(args.triangles)
     report = validate(rings, triangles, vertices, allow_steiner=not args.no_steiner, fill_rule=args.fill_rule)
     if args.json:
@@ -104,3 +121,170 @@ def format_report(report, max_defects=20):
     if report.boundary_corners_missing and not report.t_junctions:
         lines.append(f"  input vertices on the boundary that are no corner: {report.boundary_corners_missing[:10]}")
     return "\n".join(lines) + "\n"
+
+
+# ---- many polygons ------------------------------------------------------------------------------
+
+def holds_many(document):
+    """True for a FeatureCollection of other than one feature, or a JSON list of polygons."""
+    if isinstance(document, dict):
+        return document.get("type") == "FeatureCollection" and len(document.get("features") or []) != 1
+    if isinstance(document, list) and document:
+        first = document[0]
+        if first is None or isinstance(first, dict):
+            return True
+        return (isinstance(first, list) and bool(first) and isinstance(first[0], list) and bool(first[0])
+                and isinstance(first[0][0], list))  # a polygon (list of rings), not a ring
+    return False
+
+
+def entries_of(document, where):
+    """The entries of a many-polygon document: features (as dicts) or list items."""
+    if isinstance(document, dict) and document.get("type") == "FeatureCollection":
+        features = document.get("features")
+        if not isinstance(features, list):
+            raise InputError("a FeatureCollection without a list of features", where=where)
+        return features
+    if isinstance(document, list):
+        return document
+    raise InputError("expected a FeatureCollection or a JSON list with one entry per polygon", where=where)
+
+
+def polygon_of(entry, where):
+    """The rings of one entry (a polygon, a Feature, a GeoJSON Polygon, {"polygon": ...}), or None."""
+    if entry is None:
+        return None
+    if isinstance(entry, dict):
+        if entry.get("type") == "Feature":
+            entry = entry.get("geometry")
+            if entry is None:
+                return None
+        elif "polygon" in entry or "rings" in entry:
+            entry = entry.get("polygon", entry.get("rings"))
+        if isinstance(entry, dict):
+            if entry.get("type") != "Polygon" or not isinstance(entry.get("coordinates"), list):
+                raise InputError(f"expected a GeoJSON Polygon, got {entry.get('type')!r}", where=where)
+            return entry["coordinates"]
+    if not isinstance(entry, list):
+        raise InputError(f"expected a polygon (a list of rings), got {type(entry).__name__}", where=where)
+    return entry
+
+
+def triangulation_of(entry, where):
+    """(triangles, vertices) of one entry of a triangles document, or None when it has none.
+
+    A Feature's triangles are its ``triangles`` property (with ``vertices``) or its geometry: a
+    MultiPolygon or GeometryCollection of triangles (closed rings of 4 points), as coordinates.
+    """
+    if entry is None:
+        return None
+    if isinstance(entry, dict) and entry.get("type") == "Feature":
+        properties = entry.get("properties") or {}
+        if "triangles" in properties:
+            return triangles_from_document(properties, where)
+        geometry = entry.get("geometry")
+        if geometry is None:
+            return None
+        return triangles_of_geometry(geometry, where), None
+    if isinstance(entry, dict) and entry.get("type") in ("MultiPolygon", "GeometryCollection"):
+        return triangles_of_geometry(entry, where), None
+    if isinstance(entry, dict) and "triangles" in entry and entry["triangles"] is None:
+        return None
+    return triangles_from_document(entry, where)
+
+
+def triangles_of_geometry(geometry, where):
+    """(m, 3, 2) corner coordinates of a MultiPolygon / GeometryCollection of triangles."""
+    if geometry.get("type") == "GeometryCollection":
+        polygons = [g.get("coordinates") for g in geometry.get("geometries") or [] if isinstance(g, dict)]
+    elif geometry.get("type") == "MultiPolygon":
+        polygons = geometry.get("coordinates") or []
+    else:
+        raise InputError(f"triangles as a GeoJSON {geometry.get('type')!r}; expected a MultiPolygon", where=where)
+    corners = []
+    for polygon in polygons:
+        if not isinstance(polygon, list) or len(polygon) != 1 or not isinstance(polygon[0], list) \
+                or len(polygon[0]) != 4 or polygon[0][0] != polygon[0][3]:
+            raise InputError("each triangle must be a polygon of one closed ring of 4 points", where=where)
+        corners.append(polygon[0][:3])
+    return corners
+
+
+def load_many(args, document):
+    """(polygons, triangulations): one entry each per polygon; a triangulation (triangles, vertices) or None."""
+    entries = entries_of(document, args.polygon)
+    polygons = [polygon_of(e, f"{args.polygon}, polygon {i}") for i, e in enumerate(entries)]
+    if args.triangles is None:
+        triangulations = []
+        for i, entry in enumerate(entries):
+            where = f"{args.polygon}, polygon {i}"
+            if isinstance(entry, dict) and entry.get("type") == "Feature":
+                found = (entry.get("properties") or {}).get("triangles")
+                triangulations.append(None if found is None else
+                                      triangles_from_document(entry["properties"], where))
+            elif isinstance(entry, dict) and entry.get("triangles") is not None:
+                triangulations.append(triangles_from_document(entry, where))
+            else:
+                triangulations.append(None)
+    else:
+        others = entries_of(read_json(args.triangles), args.triangles)
+        if len(others) != len(entries):
+            raise InputError(f"{len(entries)} polygons but {len(others)} triangulations", where=args.triangles)
+        triangulations = [triangulation_of(e, f"{args.triangles}, entry {i}") for i, e in enumerate(others)]
+    return polygons, triangulations
+
+
+def columns(polygons, triangulations):
+    """The batch form of many (rings, (triangles, vertices)): vertices, triangles, offsets.
+
+    A polygon's vertex block is its ``vertices`` when given, else the corners of triangles given
+    as coordinates, else its input vertices (ring by ring) which its indices refer to.
+    """
+    import numpy as np
+    from ..validator.inputs import read_triangles
+    table, tris, vertex_offsets, triangle_offsets = [], [], [0], [0]
+    for i, (rings, found) in enumerate(zip(polygons, triangulations)):
+        rows, tri = [], np.zeros((0, 3), dtype=np.int64)
+        if rings is not None and found is not None:
+            triangles, vertices = found
+            rows = list(vertices) if vertices is not None else [p for ring in rings for p in ring]
+            form, tri = read_triangles(triangles, len(rows), f"polygon {i}, triangles")
+            if form == "coordinates":
+                if vertices is not None:
+                    raise InputError("with vertices, triangles must be indices", where=f"polygon {i}")
+                rows = tri.exact if tri.exact is not None else tri.xy.tolist()
+                tri = np.arange(len(rows), dtype=np.int64).reshape(-1, 3)
+        table.extend(rows)
+        tris.append(tri + vertex_offsets[-1])
+        vertex_offsets.append(vertex_offsets[-1] + len(rows))
+        triangle_offsets.append(triangle_offsets[-1] + len(tri))
+    return table, np.concatenate(tris), vertex_offsets, triangle_offsets
+
+
+def run_many(args, document):
+    from ..validator import validate_many
+    polygons, triangulations = load_many(args, document)
+    missing = [i for i, t in enumerate(triangulations) if t is None or polygons[i] is None]
+    usable = [None if i in set(missing) else p for i, p in enumerate(polygons)]
+    vertices, triangles, vertex_offsets, triangle_offsets = columns(usable, triangulations)
+    reports = validate_many(usable, triangles, vertices, vertex_offsets, triangle_offsets,
+                            allow_steiner=not args.no_steiner, fill_rule=args.fill_rule)
+    checked = [r for r in reports if r is not None]
+    invalid = [i for i, r in enumerate(reports) if r is not None and not r.valid]
+    if args.json:
+        json.dump([None if r is None else r.to_json() for r in reports], sys.stdout, indent=1)
+        sys.stdout.write("\n")
+    else:
+        valid = len(checked) - len(invalid)
+        conforming = sum(r.conforming for r in checked)
+        lines = [f"{len(reports)} polygons: {valid} valid ({conforming} conforming), {len(invalid)} invalid, "
+                 f"{len(reports) - len(checked)} without a triangulation"]
+        for i in invalid[:args.max_defects]:
+            report = reports[i]
+            first = (report.defects + report.t_junctions)[:1]
+            lines.append(f"  polygon {i}: INVALID, " + ", ".join(f"{k}: {n}" for k, n in sorted(report.counts().items()))
+                         + (f"; {first[0]}" if first else ""))
+        if len(invalid) > args.max_defects:
+            lines.append(f"  ... and {len(invalid) - args.max_defects} more invalid (use --json for all)")
+        sys.stdout.write("\n".join(lines) + "\n")
+    return 1 if invalid else 0
