@@ -234,39 +234,12 @@ def load_many(args, document):
     return polygons, triangulations
 
 
-def columns(polygons, triangulations):
-    """The batch form of many (rings, (triangles, vertices)): vertices, triangles, offsets.
-
-    A polygon's vertex block is its ``vertices`` when given, else the corners of triangles given
-    as coordinates, else its input vertices (ring by ring) which its indices refer to.
-    """
-    import numpy as np
-    from ..validator.inputs import read_triangles
-    table, tris, vertex_offsets, triangle_offsets = [], [], [0], [0]
-    for i, (rings, found) in enumerate(zip(polygons, triangulations)):
-        rows, tri = [], np.zeros((0, 3), dtype=np.int64)
-        if rings is not None and found is not None:
-            triangles, vertices = found
-            rows = list(vertices) if vertices is not None else [p for ring in rings for p in ring]
-            form, tri = read_triangles(triangles, len(rows), f"polygon {i}, triangles")
-            if form == "coordinates":
-                if vertices is not None:
-                    raise InputError("with vertices, triangles must be indices", where=f"polygon {i}")
-                rows = tri.exact if tri.exact is not None else tri.xy.tolist()
-                tri = np.arange(len(rows), dtype=np.int64).reshape(-1, 3)
-        table.extend(rows)
-        tris.append(tri + vertex_offsets[-1])
-        vertex_offsets.append(vertex_offsets[-1] + len(rows))
-        triangle_offsets.append(triangle_offsets[-1] + len(tri))
-    return table, np.concatenate(tris), vertex_offsets, triangle_offsets
-
-
 def run_many(args, document):
-    from ..validator import validate_many
+    from ..validator.many import batch_columns, validate_many
     polygons, triangulations = load_many(args, document)
     missing = [i for i, t in enumerate(triangulations) if t is None or polygons[i] is None]
     usable = [None if i in set(missing) else p for i, p in enumerate(polygons)]
-    vertices, triangles, vertex_offsets, triangle_offsets = columns(usable, triangulations)
+    vertices, triangles, vertex_offsets, triangle_offsets = batch_columns(usable, triangulations)
     reports = validate_many(usable, triangles, vertices, vertex_offsets, triangle_offsets,
                             allow_steiner=not args.no_steiner, fill_rule=args.fill_rule)
     checked = [r for r in reports if r is not None]

@@ -202,7 +202,10 @@ def counter_clockwise(tri):
 
 
 def compare(folder, peers=None, timeout=TIMEOUT, verbose=False, out=sys.stdout):
-    """Run the peers on the rings files of `folder`; print the table; return the summary dict."""
+    """Run the peers on the rings files of `folder`; print the table; return the summary dict.
+
+    Each peer's results are certified together, in one ``validate_many`` call.
+    """
     paths = sorted(os.path.join(folder, name) for name in os.listdir(folder)
                    if name.endswith(".json") and name != "expected.json")
     fixtures = {}
@@ -214,8 +217,8 @@ def compare(folder, peers=None, timeout=TIMEOUT, verbose=False, out=sys.stdout):
         results = run_peer(peer, paths, timeout)
         row = {"fixtures": len(paths), "valid": 0, "conforming": 0, "invalid": 0, "error": 0,
                "crash": 0, "timeout": 0, "unreadable": 0, "kinds": {}, "seconds": 0.0}
-        for path in paths:
-            status, report, message = judge(fixtures[path], results[path])
+        judged = judge_all([fixtures[p] for p in paths], [results[p] for p in paths])
+        for path, (status, report, message) in zip(paths, judged):
             row["seconds"] += results[path].get("seconds", 0.0)
             if report is None:
                 row[status] += 1
@@ -233,6 +236,40 @@ def compare(folder, peers=None, timeout=TIMEOUT, verbose=False, out=sys.stdout):
         summary[peer] = row
     print_table(summary, out)
     return summary
+
+
+def judge_all(polygons, results):
+    """``judge`` on every (rings, result) pair, the readable ones certified in one validate_many call."""
+    from ..errors import EarclipError
+    from ..validator.many import batch_columns, validate_many
+    judged, triangulations = [], []
+    for rings, result in zip(polygons, results):
+        if result["status"] != "ok":
+            judged.append((result["status"], None, result.get("message", "")))
+            triangulations.append(None)
+            continue
+        triangles = result["triangles"]
+        if result.get("clockwise_convention"):
+            triangles = [counter_clockwise(tri) for tri in triangles]
+        try:  # an unreadable result is judged alone, so that it cannot spoil the others
+            batch_columns([rings], [(triangles, result.get("vertices"))])
+        except EarclipError as exc:
+            judged.append(("unreadable", None, str(exc)))
+            triangulations.append(None)
+            continue
+        judged.append(None)
+        triangulations.append((triangles, result.get("vertices")))
+    chosen = [k for k, t in enumerate(triangulations) if t is not None]
+    try:
+        columns = batch_columns([polygons[k] for k in chosen], [triangulations[k] for k in chosen])
+        reports = validate_many([polygons[k] for k in chosen], *columns)
+    except EarclipError:  # some polygon is unusable as a whole: judge one by one
+        for k in chosen:
+            judged[k] = judge(polygons[k], results[k])
+        return judged
+    for k, report in zip(chosen, reports):
+        judged[k] = ("ok", report, "")
+    return judged
 
 
 def print_table(summary, out=sys.stdout):

@@ -185,3 +185,31 @@ def split_by_polygon(rows, count):
     """Rows (polygon, ...) sorted by polygon, cut into one array per polygon."""
     cuts = np.searchsorted(rows[:, 0], np.arange(count + 1)) if len(rows) else np.zeros(count + 1, dtype=np.int64)
     return [rows[cuts[k]:cuts[k + 1]] for k in range(count)]
+
+
+def batch_columns(polygons, triangulations):
+    """The batch form of per-polygon triangulations: (vertices, triangles, vertex_offsets, triangle_offsets).
+
+    `triangulations[i]` is None (nothing to check) or (triangles, vertices) in any form that
+    ``validate`` takes (vertices None: indices into the polygon's input vertices, or coordinates).
+
+    A polygon's vertex block is its ``vertices`` when given, else the corners of triangles given
+    as coordinates, else its input vertices (ring by ring) which its indices refer to.
+    """
+    table, tris, vertex_offsets, triangle_offsets = [], [], [0], [0]
+    for i, (rings, found) in enumerate(zip(polygons, triangulations)):
+        rows, tri = [], np.zeros((0, 3), dtype=np.int64)
+        if rings is not None and found is not None:
+            triangles, vertices = found
+            rows = list(vertices) if vertices is not None else [p for ring in rings for p in ring]
+            form, tri = read_triangles(triangles, len(rows), f"polygon {i}, triangles")
+            if form == "coordinates":
+                if vertices is not None:
+                    raise InputError("with vertices, triangles must be indices", where=f"polygon {i}")
+                rows = tri.exact if tri.exact is not None else tri.xy.tolist()
+                tri = np.arange(len(rows), dtype=np.int64).reshape(-1, 3)
+        table.extend(rows)
+        tris.append(tri + vertex_offsets[-1])
+        vertex_offsets.append(vertex_offsets[-1] + len(rows))
+        triangle_offsets.append(triangle_offsets[-1] + len(tri))
+    return table, np.concatenate(tris), vertex_offsets, triangle_offsets
