@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
+#include <memory_resource>
 #include <numeric>
 #include <set>
 #include <vector>
@@ -99,8 +100,9 @@ class Certifier {
     std::vector<std::uint8_t> used_;  // per point id: a triangle corner
     std::vector<Id> tri_;           // 3 point ids per triangle
 
-    double x(Id i) const { return v_.xy[2 * static_cast<std::int64_t>(row_of_id_[i])]; }
-    double y(Id i) const { return v_.xy[2 * static_cast<std::int64_t>(row_of_id_[i]) + 1]; }
+    std::vector<double> pts_;       // coordinates by point id (lexicographic order: cache friendly)
+    double x(Id i) const { return pts_[2 * static_cast<size_t>(i)]; }
+    double y(Id i) const { return pts_[2 * static_cast<size_t>(i) + 1]; }
     int orient(Id a, Id b, Id c) const {
         return shewchuk::orient2d(x(a), y(a), x(b), y(b), x(c), y(c));
     }
@@ -126,6 +128,8 @@ class Certifier {
             if (fresh) {
                 row_of_id_.push_back(row);
                 is_input_.push_back(0);
+                pts_.push_back(xy[2 * std::int64_t{row}]);
+                pts_.push_back(xy[2 * std::int64_t{row} + 1]);
             }
             Id id = static_cast<Id>(row_of_id_.size() - 1);
             id_of_row_[static_cast<size_t>(row)] = id;
@@ -304,32 +308,41 @@ class Certifier {
     // the side its start lies on, then (same start) by the side of its end. Finding the start on
     // the other piece's line would mean a point inside an active piece that was not split: the
     // status is then not trusted (`touched`) and the polygon is left to the exact path.
-    struct Probe {
-        Id point;
+    // An active piece as the status holds it: its end points' coordinates in the node itself, so
+    // that a step down the tree costs one cache miss, not three.
+    struct Active {
+        double ax, ay, bx, by;
+        Id lo, hi, piece;
     };
+    Active active(Id q) const { return Active{x(pc_lo_[q]), y(pc_lo_[q]), x(pc_hi_[q]), y(pc_hi_[q]), pc_lo_[q], pc_hi_[q], q}; }
+    struct Probe {
+        double x, y;
+    };
+    static int side(const Active& s, double px, double py) {
+        return shewchuk::orient2d(s.ax, s.ay, s.bx, s.by, px, py);
+    }
     struct Below {
         using is_transparent = void;
-        const Certifier* c;
         bool* touched;
-        bool operator()(Id s, Id t) const {
-            if (s == t) return false;
-            bool flip = c->pc_lo_[s] < c->pc_lo_[t];
-            Id later = flip ? t : s, other = flip ? s : t;
-            Id lo = c->pc_lo_[other], hi = c->pc_hi_[other];
-            int o = c->orient(lo, hi, c->pc_lo_[later]);
+        bool operator()(const Active& s, const Active& t) const {
+            if (s.piece == t.piece) return false;
+            bool flip = s.lo < t.lo;
+            const Active& later = flip ? t : s;
+            const Active& other = flip ? s : t;
+            int o = side(other, later.ax, later.ay);
             if (o == 0) {
-                if (c->pc_lo_[later] != lo) *touched = true;
-                o = c->orient(lo, hi, c->pc_hi_[later]);
+                if (later.lo != other.lo) *touched = true;
+                o = side(other, later.bx, later.by);
                 if (o == 0) {
                     *touched = true;
-                    return s < t;
+                    return s.piece < t.piece;
                 }
             }
             return flip ? o > 0 : o < 0;  // o > 0: `later` lies above `other`
         }
         // a piece is below the point when the point lies on its left; "equal" when on its line
-        bool operator()(Id s, Probe p) const { return c->orient(c->pc_lo_[s], c->pc_hi_[s], p.point) > 0; }
-        bool operator()(Probe p, Id s) const { return c->orient(c->pc_lo_[s], c->pc_hi_[s], p.point) < 0; }
+        bool operator()(const Active& s, Probe p) const { return side(s, p.x, p.y) > 0; }
+        bool operator()(Probe p, const Active& s) const { return side(s, p.x, p.y) < 0; }
     };
 
     // Check 2 and the chain piece by piece: pieces cross nowhere (a proper crossing stops the
@@ -346,9 +359,13 @@ class Certifier {
         for (size_t s = 0; s < n_seg_; ++s) ++ends_left_[static_cast<size_t>(pc_hi_[s])];
         std::vector<Id> queued(n, -1);  // continuations starting at a point, linked by pc_next_
         bool touched = false;
-        using Status = std::set<Id, Below>;
-        Status status(Below{this, &touched});
+        std::pmr::unsynchronized_pool_resource nodes;  // the status's nodes, reused as pieces end
+        std::pmr::set<Active, Below> status(Below{&touched}, &nodes);
         std::vector<std::int8_t> cover(pc_lo_.size(), 0);  // coverage count just above each piece
+        using Where = std::pmr::set<Active, Below>::iterator;
+        std::vector<Where> where(pc_lo_.size());            // the node of each active piece
+        std::vector<std::uint8_t> is_active(pc_lo_.size(), 0);
+        std::vector<Id> ends_here(n, -1);                   // an inserted piece ending at each point
         std::vector<Id> through, starting, merged;
         std::vector<std::int64_t> found;  // triangle edges with the current point inside
         for (size_t p = 0; p < n; ++p) {
@@ -356,10 +373,26 @@ class Certifier {
             bool on_boundary = false;
             found.clear();
             // 1. the active pieces whose line passes through p: they end at p or pass through it
-            auto range = status.equal_range(Probe{here});
-            through.assign(range.first, range.second);
-            auto after = status.erase(range.first, range.second);
-            if (after != status.begin() && after != status.end() && cross_properly(*std::prev(after), *after))
+            // Where a piece ending at p is still active, p's place is its node (no search down the
+            // tree); the pieces with p on their line are the run of nodes around it.
+            const double px = x(here), py = y(here);
+            Where first, last;
+            Id known = ends_here[p];
+            if (known >= 0 && is_active[static_cast<size_t>(known)]) {
+                first = last = where[static_cast<size_t>(known)];
+                while (first != status.begin() && side(*std::prev(first), px, py) == 0) --first;
+                last = first;
+            } else {
+                first = last = status.lower_bound(Probe{px, py});
+            }
+            through.clear();
+            for (; last != status.end() && side(*last, px, py) == 0; ++last) {
+                through.push_back(last->piece);
+                is_active[static_cast<size_t>(last->piece)] = 0;
+            }
+            auto after = status.erase(first, last);  // the new pieces go just below `after`
+            if (after != status.begin() && after != status.end() &&
+                cross_properly(std::prev(after)->piece, after->piece))
                 return TOUCHING;
             starting.clear();
             for (Id q : through) {
@@ -419,21 +452,25 @@ class Certifier {
             }
             if (pc_lo_.size() > budget || origins_.size() > budget) return TOO_LARGE;
             cover.resize(pc_lo_.size(), 0);
+            where.resize(pc_lo_.size());
+            is_active.resize(pc_lo_.size(), 0);
             // 3. insert them, checking the chain, the coverage and the new neighbours
             for (Id s : merged) {
                 if (pc_t_[s] != pc_b_[s]) return RESIDUAL;
                 if (pc_b_[s] != 0) on_boundary = true;
-                auto inserted = status.insert(s);
-                if (touched || !inserted.second) return TOUCHING;
-                auto it = inserted.first;
+                auto it = status.insert(after, active(s));  // O(1) where the hint is right, as it should be
+                if (touched || it->piece != s) return TOUCHING;
+                where[static_cast<size_t>(s)] = it;
+                is_active[static_cast<size_t>(s)] = 1;
+                ends_here[static_cast<size_t>(pc_hi_[s])] = s;
                 int below = 0;
                 if (it != status.begin()) {
-                    Id prev = *std::prev(it);
+                    Id prev = std::prev(it)->piece;
                     if (cross_properly(prev, s)) return TOUCHING;
                     below = cover[static_cast<size_t>(prev)];
                 }
                 auto next = std::next(it);
-                if (next != status.end() && cross_properly(s, *next)) return TOUCHING;
+                if (next != status.end() && cross_properly(s, next->piece)) return TOUCHING;
                 int above = below + pc_t_[s];
                 if (above < 0 || above > 1) return OVERLAP;
                 cover[static_cast<size_t>(s)] = static_cast<std::int8_t>(above);
