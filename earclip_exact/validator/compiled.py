@@ -49,17 +49,26 @@ def certify(xy, point_offsets, input_ends, ring_ends, polygon_rings, triangles, 
 def certify_raw(raw):
     """(status, t_junctions, missing) of one read input (validate_input.RawInput, float-exact).
 
-    t_junctions: list of (input row, triangle edge 3 t + j); missing: list of input rows.
+    t_junctions: list of (input row, triangle edge 3 t + j); missing: list of input rows. The
+    single-polygon call is kept lean (a few small arrays): small inputs pay little fixed cost.
     """
-    ring_xy = [c.xy for c in raw.rings]
-    sizes = np.array([len(a) for a in ring_xy], dtype=np.int64)
-    parts = ring_xy + ([raw.extra.xy] if raw.extra is not None else [])
-    xy = np.concatenate(parts) if parts else np.zeros((0, 2))
-    n_input = int(sizes.sum())
-    ring_ends = np.cumsum(sizes)
-    lo = n_input if raw.extra is not None else 0
-    hi = len(xy) if raw.extra is not None else n_input
-    tri = raw.triangles
-    status, tj, missing = certify(xy, [0, len(xy)], [n_input], ring_ends, [0, len(sizes)], tri,
-                                  [0, len(tri)], [lo], [hi])
-    return int(status[0]), [(int(r), int(e)) for _, e, r in tj.tolist()], missing[:, 1].tolist()
+    if _vcore is None:
+        return -1, [], []
+    parts = [c.xy for c in raw.rings]
+    sizes = [len(a) for a in parts]
+    n_input = sum(sizes)
+    if raw.extra is not None:
+        parts.append(raw.extra.xy)
+    xy = np.concatenate(parts) if len(parts) != 1 else parts[0]
+    xy = np.ascontiguousarray(xy, dtype=np.float64).reshape(-1)
+    rows = len(xy) // 2
+    lo, hi = (n_input, rows) if raw.extra is not None else (0, n_input)
+    tri = np.ascontiguousarray(raw.triangles, dtype=np.int64).reshape(-1)
+    small = np.array([0, rows, n_input, 0, len(sizes), 0, len(tri) // 3, lo, hi], dtype=np.int64)
+    status, tj, missing = _vcore.certify(xy, small[0:2], small[2:3], np.cumsum(sizes, dtype=np.int64),
+                                         small[3:5], tri, small[5:7], small[7:8], small[8:9])
+    if status[0] != PROVEN:
+        return status[0], [], []
+    tj = np.frombuffer(tj, dtype=np.int64).reshape(-1, 3) if tj else np.zeros((0, 3), dtype=np.int64)
+    missing = np.frombuffer(missing, dtype=np.int64).reshape(-1, 2)[:, 1].tolist() if missing else []
+    return PROVEN, [(int(r), int(e)) for _, e, r in tj.tolist()], missing

@@ -101,6 +101,8 @@ def _is_rectangular(obj):
 
 
 def _check_finite(xy, where):
+    if np.isfinite(xy).all():
+        return
     bad = ~np.isfinite(xy).all(axis=1)
     if bad.any():
         i = int(np.flatnonzero(bad)[0])

@@ -24,7 +24,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
-#include <memory_resource>
 #include <numeric>
 #include <set>
 #include <vector>
@@ -121,6 +120,9 @@ class Certifier {
         id_of_row_.assign(static_cast<size_t>(n), 0);
         row_of_id_.clear();
         is_input_.clear();
+        row_of_id_.reserve(static_cast<size_t>(n));  // allocate what can be counted, once
+        is_input_.reserve(static_cast<size_t>(n));
+        pts_.reserve(2 * static_cast<size_t>(n));
         for (std::int64_t k = 0; k < n; ++k) {
             Id row = order[static_cast<size_t>(k)];
             bool fresh = k == 0 || xy[2 * std::int64_t{row}] != xy[2 * std::int64_t{order[k - 1]}] ||
@@ -221,10 +223,27 @@ class Certifier {
                 if (a != b) add(keep > 0 ? a : b, keep > 0 ? b : a, -1);
             }
         }
-        std::sort(edges.begin(), edges.end(), [](const Edge& e, const Edge& f) {
-            return e.pair < f.pair || (e.pair == f.pair && e.edge < f.edge);
-        });
+        // sorted by (pair, edge): bucketed by lo (counting sort), then each small bucket sorted
+        {
+            std::vector<std::int64_t> at(n + 1, 0);
+            for (const Edge& e : edges) ++at[e.pair / n + 1];
+            for (size_t k = 0; k < n; ++k) at[k + 1] += at[k];
+            std::vector<Edge> bucketed(edges.size());
+            std::vector<std::int64_t> fill(at.begin(), at.end() - 1);
+            for (const Edge& e : edges) bucketed[static_cast<size_t>(fill[e.pair / n]++)] = e;
+            for (size_t k = 0; k < n; ++k)
+                std::sort(bucketed.begin() + at[k], bucketed.begin() + at[k + 1], [](const Edge& e, const Edge& f) {
+                    return e.pair < f.pair || (e.pair == f.pair && e.edge < f.edge);
+                });
+            edges.swap(bucketed);
+        }
         seg_edge_off_.assign(1, 0);
+        const size_t most = edges.size() + 8;  // segments; the sweep may add some pieces
+        seg_edge_off_.reserve(most + 1);
+        seg_edges_.reserve(static_cast<size_t>(3 * v_.n_tri));
+        for (auto* v : {&pc_lo_, &pc_hi_, &pc_next_, &origins_}) v->reserve(most);
+        for (auto* v : {&pc_t_, &pc_b_, &pc_org_len_}) v->reserve(most);
+        pc_org_off_.reserve(most);
         for (size_t i = 0; i < edges.size();) {
             int t = 0, b = 0;
             size_t j = i;
@@ -296,6 +315,10 @@ class Certifier {
     bool cross_properly(Id s, Id t) const {
         Id a = pc_lo_[s], b = pc_hi_[s], c = pc_lo_[t], d = pc_hi_[t];
         if (a == c || a == d || b == c || b == d) return false;
+        // disjoint closed boxes cannot meet (exact comparisons of the coordinates themselves)
+        if (std::max(x(a), x(b)) < std::min(x(c), x(d)) || std::max(x(c), x(d)) < std::min(x(a), x(b)) ||
+            std::max(y(a), y(b)) < std::min(y(c), y(d)) || std::max(y(c), y(d)) < std::min(y(a), y(b)))
+            return false;
         int o1 = orient(a, b, c), o2 = orient(a, b, d);
         if (o1 * o2 >= 0) return false;
         int o3 = orient(c, d, a), o4 = orient(c, d, b);
@@ -359,10 +382,9 @@ class Certifier {
         for (size_t s = 0; s < n_seg_; ++s) ++ends_left_[static_cast<size_t>(pc_hi_[s])];
         std::vector<Id> queued(n, -1);  // continuations starting at a point, linked by pc_next_
         bool touched = false;
-        std::pmr::unsynchronized_pool_resource nodes;  // the status's nodes, reused as pieces end
-        std::pmr::set<Active, Below> status(Below{&touched}, &nodes);
+        std::set<Active, Below> status(Below{&touched});
         std::vector<std::int8_t> cover(pc_lo_.size(), 0);  // coverage count just above each piece
-        using Where = std::pmr::set<Active, Below>::iterator;
+        using Where = std::set<Active, Below>::iterator;
         std::vector<Where> where(pc_lo_.size());            // the node of each active piece
         std::vector<std::uint8_t> is_active(pc_lo_.size(), 0);
         std::vector<Id> ends_here(n, -1);                   // an inserted piece ending at each point
