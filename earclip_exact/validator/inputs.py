@@ -77,7 +77,7 @@ def read_coordinates(obj, where):
         raise InputError(f"expected points of shape (n, 2), got shape {raw.shape}", where)
     kind = raw.dtype.kind
     if kind == "f":
-        xy = raw.astype(np.float64)
+        xy = raw.astype(np.float64, copy=False)  # read only from here on
         _check_finite(xy, where)
         if raw.dtype != np.float64 or not isinstance(obj, (list, tuple)):
             return Coordinates(xy)
@@ -180,7 +180,7 @@ def read_triangles(triangles, n_vertices, where="triangles"):
         i, v = bad[0]
         raise InputError(f"index {v} out of range: there are {n_vertices} vertices",
                          f"{where}, triangle {i // 3}")
-    return "indices", raw.astype(np.int64)
+    return "indices", raw.astype(np.int64, copy=False)
 
 
 def _coordinate_triples(triangles, where):

@@ -78,7 +78,8 @@ class Certifier {
     explicit Certifier(const PolygonView& v) : v_(v) {}
 
     int run() {
-        if (v_.n_rows >= (std::int64_t{1} << 30)) return TOO_LARGE;
+        // ids, pieces and 2 * (3 t + k) + 1 must fit 32 bits
+        if (v_.n_rows >= (std::int64_t{1} << 28) || v_.n_tri >= (std::int64_t{1} << 28)) return TOO_LARGE;
         for (std::int64_t k = 0; k < 2 * v_.n_rows; ++k)
             if (!shewchuk::in_safe_domain(v_.xy[k])) return UNSAFE;
         number_points();
@@ -193,72 +194,78 @@ class Certifier {
     // and the triangle edges it came from. Ring 0 is oriented counter-clockwise, the others
     // clockwise, by the sign of their area; a ring of zero area is taken as given.
     void build_segments() {
+        // an edge: its two ids (lo < hi) and a tag: 2 e + (1 when directed lo -> hi) for edge
+        // e = 3 t + k of triangle t, -1 / -2 for a ring edge directed lo -> hi / hi -> lo
         struct Edge {
-            std::uint64_t pair;  // lo * n + hi
-            std::int64_t edge;   // 3 t + k for edge k of triangle t; -1 forward, -2 backward ring edge
-            bool forward;
+            Id lo, hi;
+            std::int32_t tag;
         };
-        const std::uint64_t n = row_of_id_.size();
-        std::vector<Edge> edges;
-        edges.reserve(static_cast<size_t>(3 * v_.n_tri + v_.n_input));
-        auto add = [&](Id a, Id b, std::int64_t edge) {
-            Id lo = std::min(a, b), hi = std::max(a, b);
-            edges.push_back(Edge{std::uint64_t(lo) * n + std::uint64_t(hi), edge, a < b});
-        };
-        for (std::int64_t t = 0; t < v_.n_tri; ++t)
-            for (int k = 0; k < 3; ++k)
-                add(tri_[static_cast<size_t>(3 * t + k)], tri_[static_cast<size_t>(3 * t + (k + 1) % 3)], 3 * t + k);
+        const size_t n = row_of_id_.size();
+        std::vector<std::int8_t> keep(static_cast<size_t>(v_.n_rings), 0);  // +1 as given, -1 reversed
         std::vector<Id> ring;
         std::vector<double> acc;
-        for (std::int64_t r = 0; r < v_.n_rings; ++r) {
+        auto read_ring = [&](std::int64_t r) {
             ring.clear();
             for (std::int64_t row = v_.rings[r]; row < v_.rings[r + 1]; ++row)
                 ring.push_back(id_of_row_[static_cast<size_t>(row - v_.ring_row0)]);
             if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+        };
+        for (std::int64_t r = 0; r < v_.n_rings; ++r) {
+            read_ring(r);
             if (ring.size() < 2) continue;
             int sign = ring_sign(ring, acc);
-            int keep = sign == 0 ? 1 : (r == 0 ? sign : -sign);
-            for (size_t k = 0; k < ring.size(); ++k) {
-                Id a = ring[k], b = ring[(k + 1) % ring.size()];
-                if (a != b) add(keep > 0 ? a : b, keep > 0 ? b : a, -1);
+            keep[static_cast<size_t>(r)] = static_cast<std::int8_t>(sign == 0 ? 1 : (r == 0 ? sign : -sign));
+        }
+        // every edge, twice: counted by lo, then placed (a counting sort; no unsorted copy)
+        auto each_edge = [&](auto&& use) {
+            for (std::int64_t t = 0; t < v_.n_tri; ++t)
+                for (int k = 0; k < 3; ++k) {
+                    Id a = tri_[static_cast<size_t>(3 * t + k)], b = tri_[static_cast<size_t>(3 * t + (k + 1) % 3)];
+                    use(Edge{std::min(a, b), std::max(a, b), static_cast<std::int32_t>(2 * (3 * t + k) + (a < b))});
+                }
+            for (std::int64_t r = 0; r < v_.n_rings; ++r) {
+                if (!keep[static_cast<size_t>(r)]) continue;
+                read_ring(r);
+                for (size_t k = 0; k < ring.size(); ++k) {
+                    Id a = ring[k], b = ring[(k + 1) % ring.size()];
+                    if (keep[static_cast<size_t>(r)] < 0) std::swap(a, b);
+                    if (a != b) use(Edge{std::min(a, b), std::max(a, b), a < b ? -1 : -2});
+                }
             }
-        }
-        // sorted by (pair, edge): bucketed by lo (counting sort), then each small bucket sorted
+        };
+        std::vector<std::int64_t> at(n + 1, 0);
+        each_edge([&](const Edge& e) { ++at[static_cast<size_t>(e.lo) + 1]; });
+        for (size_t k = 0; k < n; ++k) at[k + 1] += at[k];
+        std::vector<Edge> edges(static_cast<size_t>(at[n]));
         {
-            std::vector<std::int64_t> at(n + 1, 0);
-            for (const Edge& e : edges) ++at[e.pair / n + 1];
-            for (size_t k = 0; k < n; ++k) at[k + 1] += at[k];
-            std::vector<Edge> bucketed(edges.size());
             std::vector<std::int64_t> fill(at.begin(), at.end() - 1);
-            for (const Edge& e : edges) bucketed[static_cast<size_t>(fill[e.pair / n]++)] = e;
-            for (size_t k = 0; k < n; ++k)
-                std::sort(bucketed.begin() + at[k], bucketed.begin() + at[k + 1], [](const Edge& e, const Edge& f) {
-                    return e.pair < f.pair || (e.pair == f.pair && e.edge < f.edge);
-                });
-            edges.swap(bucketed);
+            each_edge([&](const Edge& e) { edges[static_cast<size_t>(fill[static_cast<size_t>(e.lo)]++)] = e; });
         }
+        for (size_t k = 0; k < n; ++k)
+            std::sort(edges.begin() + at[k], edges.begin() + at[k + 1],
+                      [](const Edge& e, const Edge& f) { return e.hi < f.hi || (e.hi == f.hi && e.tag < f.tag); });
+        std::vector<std::int64_t>().swap(at);
         seg_edge_off_.assign(1, 0);
         const size_t most = edges.size() + 8;  // segments; the sweep may add some pieces
         seg_edge_off_.reserve(most + 1);
         seg_edges_.reserve(static_cast<size_t>(3 * v_.n_tri));
         for (auto* v : {&pc_lo_, &pc_hi_, &pc_next_, &origins_}) v->reserve(most);
-        for (auto* v : {&pc_t_, &pc_b_, &pc_org_len_}) v->reserve(most);
-        pc_org_off_.reserve(most);
+        for (auto* v : {&pc_t_, &pc_b_, &pc_org_len_, &pc_org_off_}) v->reserve(most);
         for (size_t i = 0; i < edges.size();) {
             int t = 0, b = 0;
             size_t j = i;
-            for (; j < edges.size() && edges[j].pair == edges[i].pair; ++j) {
-                int dir = edges[j].forward ? 1 : -1;
-                if (edges[j].edge >= 0) {
-                    t += dir;
-                    seg_edges_.push_back(edges[j].edge);
+            for (; j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi; ++j) {
+                std::int32_t tag = edges[j].tag;
+                if (tag >= 0) {
+                    t += (tag & 1) ? 1 : -1;
+                    seg_edges_.push_back(tag >> 1);
                 } else {
-                    b += dir;
+                    b += tag == -1 ? 1 : -1;
                 }
             }
-            add_piece(static_cast<Id>(edges[i].pair / n), static_cast<Id>(edges[i].pair % n), t, b);
+            add_piece(edges[i].lo, edges[i].hi, t, b);
             origins_.push_back(static_cast<Id>(pc_lo_.size() - 1));  // the piece's own segment
-            seg_edge_off_.push_back(static_cast<std::int64_t>(seg_edges_.size()));
+            seg_edge_off_.push_back(static_cast<std::int32_t>(seg_edges_.size()));
             i = j;
         }
         n_seg_ = pc_lo_.size();
@@ -267,12 +274,12 @@ class Certifier {
     // Pieces: parts of the merged segments between the points lying on them, as the sweep meets
     // them (a piece is split where a point lies inside it; pieces from one point along one ray
     // are merged). origins_[org_off, org_off + org_len) are the segments a piece is part of.
-    std::vector<std::int64_t> seg_edge_off_;  // triangle edges of segment s: seg_edges_[off[s], off[s+1])
-    std::vector<std::int64_t> seg_edges_;
+    std::vector<std::int32_t> seg_edge_off_;  // triangle edges of segment s: seg_edges_[off[s], off[s+1])
+    std::vector<std::int32_t> seg_edges_;
     size_t n_seg_ = 0;
     std::vector<Id> pc_lo_, pc_hi_, pc_next_;
     std::vector<std::int32_t> pc_t_, pc_b_;
-    std::vector<std::int64_t> pc_org_off_;
+    std::vector<std::int32_t> pc_org_off_;
     std::vector<std::int32_t> pc_org_len_;
     std::vector<Id> origins_;
     std::vector<std::int32_t> ends_left_;  // per point: pieces ending there not yet removed
@@ -283,7 +290,7 @@ class Certifier {
         pc_t_.push_back(t);
         pc_b_.push_back(b);
         pc_next_.push_back(-1);
-        pc_org_off_.push_back(static_cast<std::int64_t>(origins_.size()));
+        pc_org_off_.push_back(static_cast<std::int32_t>(origins_.size()));
         pc_org_len_.push_back(1);
         return static_cast<Id>(pc_lo_.size() - 1);
     }
@@ -450,7 +457,7 @@ class Certifier {
                 // the shortest (first) takes every count and origin; the longer ones go on from its end
                 Id short_end = pc_hi_[first];
                 Id m = copy_piece(here, short_end, first);
-                pc_org_off_[m] = static_cast<std::int64_t>(origins_.size());
+                pc_org_off_[m] = static_cast<std::int32_t>(origins_.size());
                 pc_org_len_[m] = 0;
                 pc_t_[m] = pc_b_[m] = 0;
                 for (size_t k = i; k < j; ++k) {
