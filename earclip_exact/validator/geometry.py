@@ -19,6 +19,7 @@ from .chain import next_in_ring
 
 _DEKKER_SPLITTER = 134217729.0  # 2**27 + 1
 _MAX_CELLS = 64  # a box over more grid cells than this is paired directly
+_PAIR_CHUNK = 1_000_000  # candidate pairs decided at a time
 _SAFE_LOW, _SAFE_HIGH = 2.0 ** -400, 2.0 ** 400  # where two_product is exact and fsum cannot underflow
 
 
@@ -166,40 +167,64 @@ class Grid:
 def box_pairs(box, strict):
     """Index pairs (i, j), i != j, whose boxes meet: in their interiors when `strict`, else as closed boxes.
 
+    All of them at once: the concatenation of ``box_pair_chunks``.
+    """
+    chunks = list(box_pair_chunks(box, strict))
+    if not chunks:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    return np.concatenate([c[0] for c in chunks]), np.concatenate([c[1] for c in chunks])
+
+
+def box_pair_chunks(box, strict, chunk=_PAIR_CHUNK):
+    """The pairs of ``box_pairs`` in chunks of about `chunk` candidates: memory stays bounded.
+
     A uniform grid (cell side: the median of the box sizes) lists each pair once, in the
     cell holding the low corner of the two boxes' intersection; boxes spanning many cells are
     paired with every box directly. Cell numbers come from rounded arithmetic that is monotone in
-    the coordinates, so two boxes that meet always share a cell.
+    the coordinates, so two boxes that meet always share a cell. (The number of candidates, hence
+    the time, can still be quadratic -- long slivers whose boxes overlap; the compiled sweep of
+    ``compiled`` is the near-linear path for float input.)
     """
     xmin, xmax, ymin, ymax = box
     n = len(xmin)
     if n < 2:
-        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+        return
     grid = Grid(box)
     key, owner, stride, big = grid.key, grid.owner, grid.stride, grid.big
     cx0, cy0 = grid.cx0, grid.cy0
+
+    def meeting(i, j):
+        if strict:
+            keep = (xmin[i] < xmax[j]) & (xmin[j] < xmax[i]) & (ymin[i] < ymax[j]) & (ymin[j] < ymax[i])
+        else:
+            keep = (xmin[i] <= xmax[j]) & (xmin[j] <= xmax[i]) & (ymin[i] <= ymax[j]) & (ymin[j] <= ymax[i])
+        return i[keep], j[keep]
+
     starts = np.flatnonzero(np.r_[True, key[1:] != key[:-1]])
     ends = np.r_[starts[1:], len(key)]
     group_end = np.repeat(ends, ends - starts)
-    counts = group_end - np.arange(len(key)) - 1
-    first_pos = np.repeat(np.arange(len(key)), counts)
-    second_pos = first_pos + 1 + (np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts))
-    i, j = owner[first_pos], owner[second_pos]
-    here = np.maximum(cx0[i], cx0[j]) * stride + np.maximum(cy0[i], cy0[j]) == key[first_pos]
-    i, j = i[here], j[here]
-    extra_i, extra_j = [], []
+    counts = group_end - np.arange(len(key)) - 1  # pairs with a later entry of the same cell
+    total = np.cumsum(counts)
+    lo = 0
+    while lo < len(key):
+        # entries lo..hi-1 pair with about `chunk` later entries (at least one entry a chunk)
+        done = total[lo - 1] if lo else 0
+        hi = max(lo + 1, int(np.searchsorted(total, done + chunk, side="right")))
+        c = counts[lo:hi]
+        first_pos = np.repeat(np.arange(lo, hi), c)
+        second_pos = first_pos + 1 + (np.arange(int(c.sum())) - np.repeat(np.cumsum(c) - c, c))
+        i, j = owner[first_pos], owner[second_pos]
+        here = np.maximum(cx0[i], cx0[j]) * stride + np.maximum(cy0[i], cy0[j]) == key[first_pos]
+        i, j = meeting(i[here], j[here])
+        if len(i):
+            yield i, j
+        lo = hi
     for b in big.tolist():
         others = np.flatnonzero((xmin <= xmax[b]) & (xmin[b] <= xmax) & (ymin <= ymax[b]) & (ymin[b] <= ymax))
         others = others[(others != b) & (~grid.is_big[others] | (others > b))]
-        extra_i.append(np.full(len(others), b))
-        extra_j.append(others)
-    if extra_i:
-        i, j = np.concatenate([i] + extra_i), np.concatenate([j] + extra_j)
-    if strict:
-        keep = (xmin[i] < xmax[j]) & (xmin[j] < xmax[i]) & (ymin[i] < ymax[j]) & (ymin[j] < ymax[i])
-    else:
-        keep = (xmin[i] <= xmax[j]) & (xmin[j] <= xmax[i]) & (ymin[i] <= ymax[j]) & (ymin[j] <= ymax[i])
-    return i[keep], j[keep]
+        i, j = meeting(np.full(len(others), b), others)
+        if len(i):
+            yield i, j
 
 
 def overlapping_pairs(problem, tri):
@@ -212,7 +237,12 @@ def overlapping_pairs(problem, tri):
     if len(tri) < 2:
         return np.zeros((0, 2), dtype=np.int64)
     box = boxes(problem.xy, tri[:, 0], tri[:, 1], tri[:, 2])
-    i, j = box_pairs(box, strict=problem.float_exact)
+    found = [separated_pairs(problem, tri, i, j) for i, j in box_pair_chunks(box, strict=problem.float_exact)]
+    return np.concatenate(found) if found else np.zeros((0, 2), dtype=np.int64)
+
+
+def separated_pairs(problem, tri, i, j):
+    """The candidate pairs (i, j) of counter-clockwise triangles that no edge separates, as (k, 2) rows."""
     separated = np.zeros(len(i), dtype=bool)
     for first, second in ((i, j), (j, i)):
         for k in range(3):
