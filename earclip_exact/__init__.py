@@ -12,7 +12,7 @@ _EXPORTS = {
     "triangulate": "api", "triangulate_rings": "api", "earcut": "earcut_compat",
     "triangulate_float64": "earcut_compat", "Triangulation": "result", "refine": "mesh.refinement",
     "validate": "validator", "is_valid_triangulation": "validator",
-    "check_triangulation": "validator", "ValidationReport": "validator",
+    "check_triangulation": "validator", "ValidationReport": "validator", "validate_many": "validator",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",
     "TriangulationDefectError": "errors", "InputShapeError": "errors",
     "OptionalDependencyError": "errors", "check_rounded": "triangulator.fillrule",

@@ -82,7 +82,7 @@ def read_coordinates(obj, where):
         raise InputError(f"expected points of shape (n, 2), got shape {raw.shape}", where)
     kind = raw.dtype.kind
     if kind == "f":
-        xy = raw.astype(np.float64)
+        xy = raw.astype(np.float64, copy=False)  # read only from here on
         _check_finite(xy, where)
         if raw.dtype != np.float64 or not isinstance(obj, (list, tuple)):
             return Coordinates(xy)
@@ -106,6 +106,8 @@ def _is_rectangular(obj):
 
 
 def _check_finite(xy, where):
+    if np.isfinite(xy).all():
+        return
     bad = ~np.isfinite(xy).all(axis=1)
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
@@ -235,7 +237,7 @@ def read_triangles(triangles, n_vertices, where="triangles"):
         i, v = bad[0]
         raise InputError(f"index {v} out of range: there are {n_vertices} vertices",
                          f"{where}, triangle {i // 3}")
-    return "indices", raw.astype(np.int64)
+    return "indices", raw.astype(np.int64, copy=False)
 
 
 def _holds_a_bool(values):
@@ -266,11 +268,28 @@ def _coordinate_triples(triangles, where):
                          "(m, 3, 2) coordinates", where) from None
 
 
-def build_problem(rings, triangles, vertices=None):
-    """Read and number the whole input: see the module docstring."""
+@dataclass
+class RawInput:
+    """The input read and checked but not numbered: rings, the extra vertex rows, corner indices.
+
+    ``triangles`` index the ring rows (concatenated) when ``extra`` is None, else the rows of
+    ``extra`` (the given ``vertices``, or the corners of triangles given as coordinates).
+    """
+
+    rings: list                 # Coordinates per ring
+    extra: Coordinates          # or None
+    triangles: np.ndarray       # (m, 3) int64
+    outer: list = None          # per ring: True for the outer ring of its polygon
+
+    @property
+    def float_exact(self):
+        return all(c.exact is None for c in self.rings) and (self.extra is None or self.extra.exact is None)
+
+
+def read_input(rings, triangles, vertices=None):
+    """Read and check the whole input (RawInput); raise InputError on anything unusable."""
     ring_coords, outer = read_polygons(rings)
-    sizes = [len(c.xy) for c in ring_coords]
-    n_rows = sum(sizes)
+    n_rows = sum(len(c.xy) for c in ring_coords)
     extra = None
     if vertices is not None:
         extra = read_coordinates(vertices, "vertices")
@@ -281,6 +300,19 @@ def build_problem(rings, triangles, vertices=None):
         form, tri = read_triangles(triangles, n_rows)
         if form == "coordinates":
             extra, tri = tri, np.arange(len(tri.xy), dtype=np.int64).reshape(-1, 3)
+    return RawInput(ring_coords, extra, tri, outer)
+
+
+def build_problem(rings, triangles, vertices=None):
+    """Read and number the whole input: see the module docstring."""
+    return number_input(read_input(rings, triangles, vertices))
+
+
+def number_input(raw):
+    """The Problem of a RawInput: distinct points numbered, rings and triangles as point ids."""
+    ring_coords, extra, tri, outer = raw.rings, raw.extra, raw.triangles, raw.outer
+    sizes = [len(c.xy) for c in ring_coords]
+    n_rows = sum(sizes)
     parts = ring_coords + ([extra] if extra is not None else [])
     all_xy = np.concatenate([c.xy for c in parts]) if parts else np.zeros((0, 2))
     exact = None
