@@ -478,7 +478,7 @@ def _run(plan, options, native, threads, method="auto"):
     if native and len(plan.ragged):
         many = _many_f64()
         arguments = (plan.coords, plan.ring_offsets, plan.polygon_offsets, threads)
-        local, local_offsets, core_status = (many(*arguments) if many is _fallback_many_f64
+        local, local_offsets, core_status = (many(*arguments) if method == "auto"
                                              else many(*arguments, method=method))
         local = np.asarray(local, dtype=np.int64).reshape(-1, 3)
         local_offsets = np.asarray(local_offsets, dtype=np.int64)
