@@ -99,8 +99,11 @@ def test_area_matches_hand_count(name):
 
 
 def test_pentagram_centre_empty_under_evenodd_filled_under_nonzero():
-    centre = (Fraction(0), Fraction(0))
-    assert abs(winding(centre, ring_edges(PENTAGRAM))) == 2  # by hand: the centre is wound twice
+    # A point of the inner pentagon off the lines of the star and of any diagonal through its
+    # corners (the exact centre lies on a diagonal of the monotone sweep's triangles, where
+    # "strictly inside one triangle" would count 0 although the region is covered).
+    centre = (Fraction(1, 7), Fraction(1, 11))
+    assert abs(winding(centre, ring_edges(PENTAGRAM))) == 2  # the inner pentagon is wound twice
     assert covered(triangulate(PENTAGRAM, fill_rule="evenodd"), centre) == 0
     assert covered(triangulate(PENTAGRAM, fill_rule="nonzero"), centre) == 1
     assert covered(triangulate(PENTAGRAM, fill_rule="abs_geq_two"), centre) == 1
