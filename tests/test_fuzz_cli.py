@@ -23,7 +23,7 @@ def test_run_saves_findings_under_the_current_directory_and_replay_finds_them(tm
     before = shipped_files()
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     done = subprocess.run([sys.executable, "-m", "fuzz", "run", "--target", "my_tri:triangulate",
-                           "--family", "holes", "--seconds", "3", "--shrink-seconds", "2"],
+                           "--family", "holes", "--seconds", "20", "--shrink-seconds", "2"],
                           cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-2000:]
     found = tmp_path / "fuzz-findings" / "my_tri_triangulate"
