@@ -12,8 +12,9 @@
 //   4. cancel        pieces running both ways cancel; a net multiplicity of 2 or more is OVERLAP;
 //   5. alternation   at every vertex, outgoing and incoming edges alternate around it;
 //   6. base winding  the face just left of each connected component's lowest vertex has w = 0
-//                    or 1 as the component's edges there require (a second sweep finds the
-//                    edge directly below that vertex);
+//                    or 1 as the component's edges there require (the split sweep recorded
+//                    the piece directly below every event; only when that piece cancelled in
+//                    stage 4 does a second sweep over the net edges find the edge below);
 //   7. trace         loops: from each edge u -> v go on along the first edge clockwise at v.
 // Why the checks suffice (w in {0, 1} everywhere exactly when they pass) is written in
 // triangulator/boundary.py's docstring; this file implements the same checks.
@@ -137,10 +138,12 @@ std::vector<Index> event_order(const P& pts, const std::vector<Index>& ids) {
 
 // Stage 3: cut the segments at input points inside them; the pieces, in their input direction,
 // each with the origin of its segment. Throws CROSSING at the first proper crossing.
+// below_piece[k]: the piece directly below event k (the last one of the alive pieces that pass
+// strictly below it, in the sweep's order), or -1 when there is none; stage 6 uses it.
 template <class P>
 void split_at_points(const P& pts, const Segments& segs, const std::vector<Index>& events,
                      std::vector<Index>& from, std::vector<Index>& to,
-                     std::vector<std::int64_t>& origin) {
+                     std::vector<std::int64_t>& origin, std::vector<Index>& below_piece) {
     const size_t m = segs.lo.size();
     std::vector<Index> cur_lo(segs.lo);
     // segments by lower end, in event order
@@ -158,7 +161,13 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
     std::set<Index, Cmp> status(Cmp{&pts, &cur_lo, &segs.hi});
     std::vector<Index> bundle, fresh;
     std::vector<typename std::set<Index, Cmp>::iterator> inserted;
+    // The segment below an event is cut into its piece there later: events wait on it.
+    below_piece.assign(events.size(), -1);
+    std::vector<Index> wait_head(m, -1), wait_next(events.size(), -1);
     auto emit = [&](Index e, Index a, Index b) {
+        for (Index q = wait_head[e]; q >= 0; q = wait_next[q])
+            below_piece[q] = static_cast<Index>(from.size());
+        wait_head[e] = -1;
         if (segs.up[e]) {
             from.push_back(a);
             to.push_back(b);
@@ -178,6 +187,10 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
         auto it = status.lower_bound(typename Cmp::At{p});
         bool has_below = it != status.begin();
         Index below = has_below ? *std::prev(it) : -1;
+        if (has_below) {
+            wait_next[k] = wait_head[below];
+            wait_head[below] = static_cast<Index>(k);
+        }
         bundle.clear();
         while (it != status.end() && pts.orient(cur_lo[*it], segs.hi[*it], p) == 0) {
             bundle.push_back(*it);
@@ -214,8 +227,10 @@ struct Net {
 };
 
 // Stage 4: net multiplicity of each undirected piece; pieces running both ways cancel.
+// net_of_piece[k]: the net edge of piece k's undirected piece, or -1 when it cancelled.
 inline Net cancel_pieces(const std::vector<Index>& from, const std::vector<Index>& to,
-                         const std::vector<std::int64_t>& origin) {
+                         const std::vector<std::int64_t>& origin,
+                         std::vector<Index>& net_of_piece) {
     const size_t m = from.size();
     std::vector<Index> order(m);
     std::iota(order.begin(), order.end(), 0);
@@ -225,6 +240,7 @@ inline Net cancel_pieces(const std::vector<Index>& from, const std::vector<Index
     };
     std::sort(order.begin(), order.end(), [&](Index i, Index j) { return key(i) < key(j); });
     Net net;
+    net_of_piece.assign(m, -1);
     for (size_t s = 0; s < m;) {
         auto k = key(order[s]);
         int mult = 0;
@@ -235,6 +251,8 @@ inline Net cancel_pieces(const std::vector<Index>& from, const std::vector<Index
             for (size_t u = s; u < t; ++u) where.push_back(origin[order[u]]);
             fail(OVERLAP, std::move(where), "edges overlap in the same direction (rings overlap)");
         }
+        if (mult != 0)
+            for (size_t u = s; u < t; ++u) net_of_piece[order[u]] = static_cast<Index>(net.from.size());
         if (mult == 1) {
             net.from.push_back(k.first);
             net.to.push_back(k.second);
@@ -358,10 +376,21 @@ int required_left_winding(const P& pts, const Around& ar, Index p) {
     return ar.out[first] ? 0 : 1;
 }
 
+// The edge directly below v is known from the split sweep (below_net), unless the piece directly
+// below v there cancelled: then the net edges are swept again (sweep_base_winding).
+template <class P>
+void sweep_base_winding(const P& pts, const Net& net, const Around& ar,
+                        const std::vector<Index>& events, const std::vector<Index>& label);
+
+// below_net[k]: the net edge directly below event k, -1 when there is none, -2 when the piece
+// directly below it in the split sweep cancelled (the net edge below is then unknown). The split
+// sweep's alive pieces at an event are the net edges alive there plus the cancelled pieces, in
+// the same order (Below), and coincident pieces are the same undirected piece, which after
+// stage 4 is one net edge or none.
 template <class P>
 void check_base_winding(const P& pts, const Net& net, const Around& ar,
                         const std::vector<Index>& events, const std::vector<Index>& label,
-                        bool several) {
+                        bool several, const std::vector<Index>& below_net) {
     const Index n = pts.size();
     if (!several) {  // one component: nothing else is around it, w = 0 there
         for (Index p : events) {
@@ -373,6 +402,26 @@ void check_base_winding(const P& pts, const Net& net, const Around& ar,
         }
         return;
     }
+    std::vector<std::uint8_t> seen(static_cast<size_t>(n), 0);
+    for (size_t k = 0; k < events.size(); ++k) {
+        Index p = events[k];
+        if (ar.start[p] == ar.start[p + 1]) continue;  // not on the net boundary
+        Index root = label[p];
+        if (seen[root]) continue;
+        seen[root] = 1;
+        Index e = below_net[k];
+        if (e == -2) return sweep_base_winding(pts, net, ar, events, label);
+        int w = e >= 0 && pts.compare_xy(net.from[e], net.to[e]) < 0 ? 1 : 0;
+        if (w != required_left_winding(pts, ar, p))
+            fail(BASE_WINDING, {p},
+                 "a ring lies outside the outer ring or inside a hole, or rings overlap");
+    }
+}
+
+template <class P>
+void sweep_base_winding(const P& pts, const Net& net, const Around& ar,
+                        const std::vector<Index>& events, const std::vector<Index>& label) {
+    const Index n = pts.size();
     std::vector<std::uint8_t> seen(static_cast<size_t>(n), 0);
     Segments segs;
     const size_t m = net.from.size();
@@ -511,18 +560,22 @@ BoundaryLoops build_boundary(const P& pts, const RingInput& in) {
     Segments segs = oriented_segments(pts, in, pid, events);
     std::vector<Index> from, to;
     std::vector<std::int64_t> origin;
+    std::vector<Index> below_piece, net_of_piece;
     from.reserve(segs.lo.size()), to.reserve(segs.lo.size()), origin.reserve(segs.lo.size());
-    split_at_points(pts, segs, events, from, to, origin);
+    split_at_points(pts, segs, events, from, to, origin, below_piece);
     segs = Segments();
-    Net net = cancel_pieces(from, to, origin);
+    Net net = cancel_pieces(from, to, origin, net_of_piece);
     from = std::vector<Index>(), to = std::vector<Index>(), origin = std::vector<std::int64_t>();
+    std::vector<Index>& below_net = below_piece;  // piece ids become net edge ids
+    for (Index& e : below_net)
+        if (e >= 0) e = net_of_piece[e] >= 0 ? net_of_piece[e] : -2;
     Around ar = sort_around(pts, net);
     check_alternation(ar, pts.size());
     std::vector<Index> label = components(net, pts.size());
     bool several = false;
     for (size_t e = 1; e < net.from.size() && !several; ++e)
         several = label[net.from[e]] != label[net.from[0]];
-    check_base_winding(pts, net, ar, events, label, several);
+    check_base_winding(pts, net, ar, events, label, several, below_net);
     return trace_loops(net, ar);
 }
 
