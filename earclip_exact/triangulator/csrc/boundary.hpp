@@ -94,36 +94,92 @@ struct Segments {
     std::vector<std::int64_t> origin;  // input vertex index where the input edge starts
 };
 
-// The sweep's order of alive segments (see the header comment). cur_lo is the lower end of a
-// segment's part still ahead of the sweep line (it moves when the segment is cut at a point).
+// The segments of a sweep, each with the lower end of its part still ahead of the sweep line
+// (it moves when the segment is cut at a point). For FloatPoints the coordinates of both ends
+// are kept next to each other (one cache line a segment), so the sweep's comparisons read no
+// point ids; the decisions are the same orient2d and coordinate comparisons as through P.
+template <class P>
+class AliveSegments {
+   public:
+    AliveSegments(const P& pts, const std::vector<Index>& lo, const std::vector<Index>& hi)
+        : pts_(pts), lo_(lo), hi_(hi) {
+        if constexpr (!P::exact_callbacks) {
+            ends_.resize(lo.size());
+            for (size_t e = 0; e < lo.size(); ++e)
+                ends_[e] = Ends{pts.x(lo[e]), pts.y(lo[e]), pts.x(hi[e]), pts.y(hi[e])};
+        }
+    }
+    Index lower(Index e) const { return lo_[e]; }
+    Index upper(Index e) const { return hi_[e]; }
+    void cut(Index e, Index p) {  // the part of e ahead of the sweep now starts at p
+        lo_[e] = p;
+        if constexpr (!P::exact_callbacks) ends_[e].lx = pts_.x(p), ends_[e].ly = pts_.y(p);
+    }
+    // compare_xy of the lower ends of e and f
+    int compare_lower(Index e, Index f) const {
+        if constexpr (P::exact_callbacks) {
+            return pts_.compare_xy(lo_[e], lo_[f]);
+        } else {
+            const Ends &a = ends_[e], &b = ends_[f];
+            if (a.lx != b.lx) return a.lx < b.lx ? -1 : 1;
+            return (a.ly > b.ly) - (a.ly < b.ly);
+        }
+    }
+    // orient2d(lower(f), upper(f), lower(e)) or, with upper_end, upper(e)
+    int side(Index f, Index e, bool upper_end) const {
+        if constexpr (P::exact_callbacks) {
+            return pts_.orient(lo_[f], hi_[f], upper_end ? hi_[e] : lo_[e]);
+        } else {
+            const Ends &a = ends_[f], &b = ends_[e];
+            return upper_end ? shewchuk::orient2d(a.lx, a.ly, a.hx, a.hy, b.hx, b.hy)
+                             : shewchuk::orient2d(a.lx, a.ly, a.hx, a.hy, b.lx, b.ly);
+        }
+    }
+    // orient2d(lower(e), upper(e), p)
+    int side_of_point(Index e, Index p) const {
+        if constexpr (P::exact_callbacks) {
+            return pts_.orient(lo_[e], hi_[e], p);
+        } else {
+            const Ends& a = ends_[e];
+            return shewchuk::orient2d(a.lx, a.ly, a.hx, a.hy, pts_.x(p), pts_.y(p));
+        }
+    }
+
+   private:
+    struct Ends {
+        double lx, ly, hx, hy;
+    };
+    const P& pts_;
+    std::vector<Index> lo_, hi_;
+    std::vector<Ends> ends_;  // FloatPoints only
+};
+
+// The sweep's order of alive segments (see the header comment).
 template <class P>
 struct Below {
     using is_transparent = void;
     struct At {
         Index p;
     };
-    const P* pts;
-    const std::vector<Index>* cur_lo;
-    const std::vector<Index>* hi;
+    const AliveSegments<P>* segs;
     bool operator()(Index e, Index f) const {
         if (e == f) return false;
-        Index el = (*cur_lo)[e], eh = (*hi)[e], fl = (*cur_lo)[f], fh = (*hi)[f];
-        if (pts->compare_xy(el, fl) >= 0) {
-            int s = pts->orient(fl, fh, el);
-            if (s == 0) s = pts->orient(fl, fh, eh);
+        if (segs->compare_lower(e, f) >= 0) {
+            int s = segs->side(f, e, false);
+            if (s == 0) s = segs->side(f, e, true);
             if (s != 0) return s < 0;
         } else {
-            int s = pts->orient(el, eh, fl);
-            if (s == 0) s = pts->orient(el, eh, fh);
+            int s = segs->side(e, f, false);
+            if (s == 0) s = segs->side(e, f, true);
             if (s != 0) return s > 0;
         }
         return e < f;  // collinear: by id
     }
     bool operator()(Index e, At q) const {  // segment e passes strictly below point q
-        return pts->orient((*cur_lo)[e], (*hi)[e], q.p) > 0;
+        return segs->side_of_point(e, q.p) > 0;
     }
     bool operator()(At q, Index e) const {  // point q lies strictly below segment e
-        return pts->orient((*cur_lo)[e], (*hi)[e], q.p) < 0;
+        return segs->side_of_point(e, q.p) < 0;
     }
 };
 
@@ -145,7 +201,7 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
                      std::vector<Index>& from, std::vector<Index>& to,
                      std::vector<std::int64_t>& origin, std::vector<Index>& below_piece) {
     const size_t m = segs.lo.size();
-    std::vector<Index> cur_lo(segs.lo);
+    AliveSegments<P> alive(pts, segs.lo, segs.hi);
     // segments by lower end, in event order
     std::vector<Index> rank(static_cast<size_t>(pts.size()), -1);
     for (size_t k = 0; k < events.size(); ++k) rank[events[k]] = static_cast<Index>(k);
@@ -158,7 +214,7 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
         for (size_t e = 0; e < m; ++e) starting[fill[rank[segs.lo[e]]]++] = static_cast<Index>(e);
     }
     using Cmp = Below<P>;
-    std::set<Index, Cmp> status(Cmp{&pts, &cur_lo, &segs.hi});
+    std::set<Index, Cmp> status(Cmp{&alive});
     std::vector<Index> bundle, fresh;
     std::vector<typename std::set<Index, Cmp>::iterator> inserted;
     // The segment below an event is cut into its piece there later: events wait on it.
@@ -178,8 +234,9 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
         origin.push_back(segs.origin[e]);
     };
     auto check = [&](Index e, Index f) {
-        if (segments_cross(pts, cur_lo[e], segs.hi[e], cur_lo[f], segs.hi[f]))
-            fail(CROSSING, {cur_lo[e], segs.hi[e], cur_lo[f], segs.hi[f], segs.origin[e], segs.origin[f]},
+        Index a = alive.lower(e), b = segs.hi[e], c = alive.lower(f), d = segs.hi[f];
+        if (segments_cross(pts, a, b, c, d))
+            fail(CROSSING, {a, b, c, d, segs.origin[e], segs.origin[f]},
                  "edges cross");
     };
     for (size_t k = 0; k < events.size(); ++k) {
@@ -192,7 +249,7 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
             wait_head[below] = static_cast<Index>(k);
         }
         bundle.clear();
-        while (it != status.end() && pts.orient(cur_lo[*it], segs.hi[*it], p) == 0) {
+        while (it != status.end() && alive.side_of_point(*it, p) == 0) {
             bundle.push_back(*it);
             it = status.erase(it);
         }
@@ -200,9 +257,9 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
         Index above = has_above ? *it : -1;
         fresh.clear();
         for (Index e : bundle) {
-            emit(e, cur_lo[e], p);
+            emit(e, alive.lower(e), p);
             if (segs.hi[e] != p) {  // p lies inside e: cut it there
-                cur_lo[e] = p;
+                alive.cut(e, p);
                 fresh.push_back(e);
             }
         }
@@ -432,9 +489,9 @@ void sweep_base_winding(const P& pts, const Net& net, const Around& ar,
         segs.hi[e] = up ? net.to[e] : net.from[e];
         segs.up[e] = up;
     }
-    std::vector<Index> cur_lo(segs.lo);
+    AliveSegments<P> alive(pts, segs.lo, segs.hi);
     using Cmp = Below<P>;
-    std::set<Index, Cmp> status(Cmp{&pts, &cur_lo, &segs.hi});
+    std::set<Index, Cmp> status(Cmp{&alive});
     for (Index p : events) {
         Index s = ar.start[p], t = ar.start[p + 1];
         if (s == t) continue;  // not on the net boundary
