@@ -30,7 +30,10 @@
 #define EARCLIP_BOUNDARY_HPP
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <numeric>
 #include <set>
 #include <vector>
@@ -154,6 +157,64 @@ class AliveSegments {
     std::vector<Ends> ends_;  // FloatPoints only
 };
 
+// Nodes of one size for a sweep's std::set, from blocks held for the whole call and reused when
+// freed: no malloc per insertion. The first block holds capacity nodes (a sweep has at most one
+// node per segment alive), later ones as many again.
+class NodePool {
+   public:
+    explicit NodePool(size_t capacity) : capacity_(capacity < 16 ? 16 : capacity) {}
+    NodePool(const NodePool&) = delete;
+    NodePool& operator=(const NodePool&) = delete;
+    void* get(size_t size) {
+        if (free_) {
+            void* p = free_;
+            free_ = *static_cast<void**>(p);
+            return p;
+        }
+        if (node_ == 0) {
+            const size_t align = alignof(std::max_align_t);
+            node_ = (std::max(size, sizeof(void*)) + align - 1) / align * align;
+        }
+        if (blocks_.empty() || used_ == capacity_) {
+            blocks_.emplace_back(new unsigned char[capacity_ * node_]);
+            used_ = 0;
+        }
+        return blocks_.back().get() + node_ * used_++;
+    }
+    void put(void* p) {
+        *static_cast<void**>(p) = free_;
+        free_ = p;
+    }
+    size_t node_size() const { return node_; }
+
+   private:
+    size_t capacity_, node_ = 0, used_ = 0;
+    void* free_ = nullptr;
+    std::vector<std::unique_ptr<unsigned char[]>> blocks_;
+};
+
+template <class T>
+struct PoolAllocator {
+    using value_type = T;
+    NodePool* pool;
+    explicit PoolAllocator(NodePool* p) : pool(p) {}
+    template <class U>
+    PoolAllocator(const PoolAllocator<U>& other) : pool(other.pool) {}
+    T* allocate(size_t n) {  // a std::set allocates its nodes one at a time, all of one type
+        if (n != 1 || (pool->node_size() != 0 && sizeof(T) > pool->node_size()))
+            return static_cast<T*>(::operator new(n * sizeof(T)));
+        return static_cast<T*>(pool->get(sizeof(T)));
+    }
+    void deallocate(T* p, size_t n) {
+        if (n != 1 || sizeof(T) > pool->node_size()) ::operator delete(p);
+        else pool->put(p);
+    }
+    template <class U>
+    bool operator==(const PoolAllocator<U>& other) const { return pool == other.pool; }
+    template <class U>
+    bool operator!=(const PoolAllocator<U>& other) const { return pool != other.pool; }
+};
+
 // The sweep's order of alive segments (see the header comment).
 template <class P>
 struct Below {
@@ -214,9 +275,10 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
         for (size_t e = 0; e < m; ++e) starting[fill[rank[segs.lo[e]]]++] = static_cast<Index>(e);
     }
     using Cmp = Below<P>;
-    std::set<Index, Cmp> status(Cmp{&alive});
-    std::vector<Index> bundle, fresh;
-    std::vector<typename std::set<Index, Cmp>::iterator> inserted;
+    using Status = std::set<Index, Cmp, PoolAllocator<Index>>;
+    NodePool pool(m);
+    Status status(Cmp{&alive}, PoolAllocator<Index>(&pool));
+    std::vector<Index> bundle, fresh, sorted;
     // The segment below an event is cut into its piece there later: events wait on it.
     below_piece.assign(events.size(), -1);
     std::vector<Index> wait_head(m, -1), wait_next(events.size(), -1);
@@ -268,13 +330,20 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
             if (has_below && has_above) check(below, above);
             continue;
         }
-        inserted.clear();
-        for (Index e : fresh) inserted.push_back(status.insert(e).first);
-        for (auto at : inserted) {
-            if (at != status.begin()) check(*std::prev(at), *at);
-            auto after = std::next(at);
-            if (after != status.end()) check(*at, *after);
-        }
+        // The pieces starting at p go between below and above (the order is consistent up to
+        // the first crossing, which lies ahead), sorted among themselves: each is inserted just
+        // before above, with one comparison on each side to confirm the place. Pieces that
+        // start at p cannot cross each other properly, so only the two outer new neighbour
+        // pairs are tested, in the order in which one test per inserted piece would meet them.
+        sorted.assign(fresh.begin(), fresh.end());
+        std::sort(sorted.begin(), sorted.end(), status.key_comp());
+        for (Index e : sorted) status.insert(it, e);
+        Index lowest = sorted.front(), highest = sorted.back();
+        auto lowest_first = std::find(fresh.begin(), fresh.end(), lowest) <=
+                            std::find(fresh.begin(), fresh.end(), highest);
+        if (lowest_first && has_below) check(below, lowest);
+        if (has_above) check(highest, above);
+        if (!lowest_first && has_below) check(below, lowest);
     }
     if (!status.empty()) fail(INTERNAL, {}, "split sweep ended with alive segments");
 }
@@ -491,7 +560,8 @@ void sweep_base_winding(const P& pts, const Net& net, const Around& ar,
     }
     AliveSegments<P> alive(pts, segs.lo, segs.hi);
     using Cmp = Below<P>;
-    std::set<Index, Cmp> status(Cmp{&alive});
+    NodePool pool(m);
+    std::set<Index, Cmp, PoolAllocator<Index>> status(Cmp{&alive}, PoolAllocator<Index>(&pool));
     for (Index p : events) {
         Index s = ar.start[p], t = ar.start[p + 1];
         if (s == t) continue;  // not on the net boundary
