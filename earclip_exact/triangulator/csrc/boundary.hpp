@@ -279,6 +279,12 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
     NodePool pool(m);
     Status status(Cmp{&alive}, PoolAllocator<Index>(&pool));
     std::vector<Index> bundle, fresh, sorted;
+    // A segment ending at each event (-1: none), and each alive segment's node: at an event where
+    // a segment ends, the segments through the event point are found from its node, without a
+    // search (they are contiguous in the order, and it is one of them).
+    std::vector<Index> ending(events.size(), -1);
+    for (size_t e = 0; e < m; ++e) ending[rank[segs.hi[e]]] = static_cast<Index>(e);
+    std::vector<typename Status::iterator> node_of(m);
     // The segment below an event is cut into its piece there later: events wait on it.
     below_piece.assign(events.size(), -1);
     std::vector<Index> wait_head(m, -1), wait_next(events.size(), -1);
@@ -303,7 +309,13 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
     };
     for (size_t k = 0; k < events.size(); ++k) {
         Index p = events[k];
-        auto it = status.lower_bound(typename Cmp::At{p});
+        typename Status::iterator it;
+        if (ending[k] >= 0) {  // the first segment through p, from one of them
+            it = node_of[ending[k]];
+            while (it != status.begin() && alive.side_of_point(*std::prev(it), p) == 0) --it;
+        } else {
+            it = status.lower_bound(typename Cmp::At{p});
+        }
         bool has_below = it != status.begin();
         Index below = has_below ? *std::prev(it) : -1;
         if (has_below) {
@@ -337,7 +349,7 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
         // pairs are tested, in the order in which one test per inserted piece would meet them.
         sorted.assign(fresh.begin(), fresh.end());
         std::sort(sorted.begin(), sorted.end(), status.key_comp());
-        for (Index e : sorted) status.insert(it, e);
+        for (Index e : sorted) node_of[e] = status.insert(it, e);
         Index lowest = sorted.front(), highest = sorted.back();
         auto lowest_first = std::find(fresh.begin(), fresh.end(), lowest) <=
                             std::find(fresh.begin(), fresh.end(), highest);
