@@ -2,7 +2,7 @@
 the start commit's (import by path, default /tmp/old_build). Compares boundary_f64 and
 boundary_exact on polygons drawn from fuzz.strategies.cases() (all families, ill_formed too):
 loops canonicalised (each rotated to its smallest id, loops sorted), failures compared as
-(status, where). Usage: python perf/diff.py [examples] [old_build_dir]"""
+(status, where), an OVERLAP's origins as a set. Usage: python perf/diff.py [examples] [old_build_dir]"""
 import importlib.util
 import sys
 
@@ -34,7 +34,10 @@ assert old_core.__file__ != new_core.__file__
 
 def canonical(result):
     if type(result) is tuple and len(result) == 3:
-        return ("fail", result[0], tuple(result[1]))
+        where = tuple(result[1])
+        if result[0] == core.OVERLAP:  # the origins of the overlapping pieces, as a set (the glue sorts them)
+            where = where[:2] + tuple(sorted(where[2:]))
+        return ("fail", result[0], where)
     ids = np.frombuffer(result[0], dtype=np.int64).tolist()
     offsets = np.frombuffer(result[1], dtype=np.int64).tolist()
     loops = []

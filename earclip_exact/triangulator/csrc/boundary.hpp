@@ -366,17 +366,28 @@ struct Net {
 
 // Stage 4: net multiplicity of each undirected piece; pieces running both ways cancel.
 // net_of_piece[k]: the net edge of piece k's undirected piece, or -1 when it cancelled.
-inline Net cancel_pieces(const std::vector<Index>& from, const std::vector<Index>& to,
-                         const std::vector<std::int64_t>& origin,
+inline Net cancel_pieces(Index point_count, const std::vector<Index>& from,
+                         const std::vector<Index>& to, const std::vector<std::int64_t>& origin,
                          std::vector<Index>& net_of_piece) {
     const size_t m = from.size();
-    std::vector<Index> order(m);
-    std::iota(order.begin(), order.end(), 0);
     auto key = [&](Index k) {
         Index a = from[k], b = to[k];
         return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
     };
-    std::sort(order.begin(), order.end(), [&](Index i, Index j) { return key(i) < key(j); });
+    // Pieces by key: counted into buckets by the smaller end (point ids are below point_count),
+    // each bucket (a few pieces: those at one vertex) sorted by the larger end, equal keys in
+    // piece order.
+    std::vector<Index> order(m), bucket(static_cast<size_t>(point_count) + 1, 0);
+    for (size_t k = 0; k < m; ++k) ++bucket[key(static_cast<Index>(k)).first + 1];
+    std::partial_sum(bucket.begin(), bucket.end(), bucket.begin());
+    {
+        std::vector<Index> fill(bucket.begin(), bucket.end() - 1);
+        for (size_t k = 0; k < m; ++k) order[fill[key(static_cast<Index>(k)).first]++] = static_cast<Index>(k);
+    }
+    for (size_t v = 0; v + 1 < bucket.size(); ++v)
+        if (bucket[v + 1] - bucket[v] > 1)
+            std::stable_sort(order.begin() + bucket[v], order.begin() + bucket[v + 1],
+                             [&](Index i, Index j) { return key(i).second < key(j).second; });
     Net net;
     net_of_piece.assign(m, -1);
     for (size_t s = 0; s < m;) {
@@ -640,10 +651,25 @@ Segments oriented_segments(const P& pts, const RingInput& in, std::vector<Index>
     const Index n = pts.size();
     std::vector<Index> order(static_cast<size_t>(n));
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](Index a, Index b) {
-        int c = pts.compare_xy(a, b);
-        return c ? c < 0 : a < b;
-    });
+    if constexpr (P::exact_callbacks) {
+        std::sort(order.begin(), order.end(), [&](Index a, Index b) {
+            int c = pts.compare_xy(a, b);
+            return c ? c < 0 : a < b;
+        });
+    } else {  // the same order (compare_xy, then index), sorting the coordinates themselves
+        struct Key {
+            double x, y;
+            Index i;
+        };
+        std::vector<Key> keys(static_cast<size_t>(n));
+        for (Index i = 0; i < n; ++i) keys[static_cast<size_t>(i)] = Key{pts.x(i), pts.y(i), i};
+        std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+            if (a.x != b.x) return a.x < b.x;
+            if (a.y != b.y) return a.y < b.y;
+            return a.i < b.i;
+        });
+        for (size_t k = 0; k < keys.size(); ++k) order[k] = keys[k].i;
+    }
     pid.assign(static_cast<size_t>(n), 0);
     events.clear();
     for (size_t k = 0; k < order.size(); ++k) {
@@ -703,7 +729,7 @@ BoundaryLoops build_boundary(const P& pts, const RingInput& in) {
     from.reserve(segs.lo.size()), to.reserve(segs.lo.size()), origin.reserve(segs.lo.size());
     split_at_points(pts, segs, events, from, to, origin, below_piece);
     segs = Segments();
-    Net net = cancel_pieces(from, to, origin, net_of_piece);
+    Net net = cancel_pieces(pts.size(), from, to, origin, net_of_piece);
     from = std::vector<Index>(), to = std::vector<Index>(), origin = std::vector<std::int64_t>();
     std::vector<Index>& below_net = below_piece;  // piece ids become net edge ids
     for (Index& e : below_net)
