@@ -88,6 +88,37 @@ namespace eec {
 
 namespace monotone_detail {
 
+// The sweep's order of alive edges (as boundary.hpp's split sweep orders its segments): by the
+// later of their lower ends, which lies below, on or above the other edge (one orient2d),
+// directions deciding between edges that meet there, edge ids between collinear ones.
+template <class P>
+struct EdgeBelow {
+    using is_transparent = void;
+    struct At {
+        Index p;
+    };
+    const P* pts;
+    const std::vector<Index>* lo;
+    const std::vector<Index>* hi;
+    bool operator()(Index e, Index f) const {
+        if (e == f) return false;
+        Index el = (*lo)[e], eh = (*hi)[e], fl = (*lo)[f], fh = (*hi)[f];
+        if (pts->compare_xy(el, fl) >= 0) {
+            int s = pts->orient(fl, fh, el);
+            if (s == 0) s = pts->orient(fl, fh, eh);
+            if (s != 0) return s < 0;
+        } else {
+            int s = pts->orient(el, eh, fl);
+            if (s == 0) s = pts->orient(el, eh, fh);
+            if (s != 0) return s > 0;
+        }
+        return e < f;  // collinear: by id
+    }
+    bool operator()(Index e, At q) const { return pts->orient((*lo)[e], (*hi)[e], q.p) > 0; }
+    bool operator()(At q, Index e) const { return pts->orient((*lo)[e], (*hi)[e], q.p) < 0; }
+};
+
+
 enum Chain : std::uint8_t { LOWER = 0, UPPER = 1 };
 
 struct Entry {
@@ -400,7 +431,7 @@ std::vector<Triangle> triangulate_monotone(const P& pts, const std::vector<Index
     using Q = SweepOrder<P>;
     const Q q(pts, events);
     Sweep<Q> sweep(q, out);
-    using Cmp = Below<Q>;
+    using Cmp = monotone_detail::EdgeBelow<Q>;
     Cmp below_cmp{&q, &lo, &hi};
     using Status = std::set<Index, Cmp>;
     Status status(below_cmp);
