@@ -87,13 +87,13 @@ def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine
     """
     _check_options(fill_rule, refine, unknown, "triangulate",
                    ("fill_rule", "refine", "points", "method"))
-    method = _check_method(method)
+    chosen = _check_method(method)
     polygon = read_polygon(rings)
     if fill_rule is None:
-        result = _triangulate_strict(polygon, method)
+        result = _triangulate_strict(polygon, chosen)
     else:
         from .triangulator.fillrule import build_fill_boundary
-        result = _finish(polygon, build_fill_boundary(polygon, fill_rule), method)
+        result = _finish(polygon, build_fill_boundary(polygon, fill_rule), chosen)
         result.fill_rule = fill_rule
     extra = None if points is None else list(points)
     if extra:

@@ -474,7 +474,7 @@ def _core_flat(xy: Any, ends: list[int]) -> npt.NDArray[np.uint32] | None:
     """The flat uint32 triangles of the compiled strict pipeline on float64 rings, or None when
     the polygon needs the general path (rejected, outside the safe domain, a crossing of three
     edges): that path gives the same triangles or the typed error."""
-    from .triangulator import _core
+    from .triangulator import _core  # type: ignore[attr-defined]  # the compiled extension
     starts = np.zeros(len(ends) + 1, dtype=np.int64)
     starts[1:] = ends
     outer = np.zeros(len(ends), dtype=np.uint8)

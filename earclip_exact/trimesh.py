@@ -183,8 +183,9 @@ def install() -> None:
                   force_vertices: bool = False, **kwargs: Any) -> Result:
         if engine in _OUR_ENGINES:
             return triangulate_polygon(polygon, triangle_args, engine, force_vertices, **kwargs)
-        return current(polygon, triangle_args=triangle_args, engine=engine,
-                       force_vertices=force_vertices, **kwargs)
+        theirs: Result = current(polygon, triangle_args=triangle_args, engine=engine,
+                                 force_vertices=force_vertices, **kwargs)
+        return theirs
 
     setattr(installed, _ORIGINAL, current)
     trimesh.creation.triangulate_polygon = installed
