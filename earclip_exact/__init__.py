@@ -46,6 +46,9 @@ if TYPE_CHECKING:  # what type checkers see (re-exported "as" themselves); at ru
     from .validator import check_triangulation as check_triangulation  # noqa: F401
     from .validator import is_valid_triangulation as is_valid_triangulation  # noqa: F401
     from .validator import validate as validate  # noqa: F401
+    from .batch import TriangulationBatch as TriangulationBatch  # noqa: F401
+    from .batch import triangulate_many as triangulate_many  # noqa: F401
+    from .validator import validate_many as validate_many  # noqa: F401
 
 
 def __getattr__(name: str) -> Any:
