@@ -215,33 +215,59 @@ struct PoolAllocator {
     bool operator!=(const PoolAllocator<U>& other) const { return pool != other.pool; }
 };
 
-// The sweep's order of alive segments (see the header comment).
-template <class P>
-struct Below {
+// The sweep's order of alive segments (see the header comment): true when e passes below f.
+// Over any view of the segments' ends with compare_lower(e, f) (compare_xy of their lower ends),
+// side(f, e, upper_end) (orient2d of f's line and an end of e) and side_of_point(e, p).
+template <class Ends>
+bool passes_below(const Ends& segs, Index e, Index f) {
+    if (e == f) return false;
+    if (segs.compare_lower(e, f) >= 0) {
+        int s = segs.side(f, e, false);
+        if (s == 0) s = segs.side(f, e, true);
+        if (s != 0) return s < 0;
+    } else {
+        int s = segs.side(e, f, false);
+        if (s == 0) s = segs.side(e, f, true);
+        if (s != 0) return s > 0;
+    }
+    return e < f;  // collinear: by id
+}
+
+// The order as a std::set comparator over a view of segment ends (as passes_below), with the
+// transparent queries against a point.
+template <class Ends>
+struct BelowIn {
     using is_transparent = void;
     struct At {
         Index p;
     };
-    const AliveSegments<P>* segs;
-    bool operator()(Index e, Index f) const {
-        if (e == f) return false;
-        if (segs->compare_lower(e, f) >= 0) {
-            int s = segs->side(f, e, false);
-            if (s == 0) s = segs->side(f, e, true);
-            if (s != 0) return s < 0;
-        } else {
-            int s = segs->side(e, f, false);
-            if (s == 0) s = segs->side(e, f, true);
-            if (s != 0) return s > 0;
-        }
-        return e < f;  // collinear: by id
-    }
+    const Ends* segs;
+    bool operator()(Index e, Index f) const { return passes_below(*segs, e, f); }
     bool operator()(Index e, At q) const {  // segment e passes strictly below point q
         return segs->side_of_point(e, q.p) > 0;
     }
     bool operator()(At q, Index e) const {  // point q lies strictly below segment e
         return segs->side_of_point(e, q.p) < 0;
     }
+};
+
+// The order over segments given as point ids: cur_lo (the lower end of the part ahead of the
+// sweep line) and hi (monotone.hpp's sweep uses it this way).
+template <class P>
+struct Below {
+    using is_transparent = void;
+    using At = typename BelowIn<Below>::At;
+    const P* pts;
+    const std::vector<Index>* cur_lo;
+    const std::vector<Index>* hi;
+    int compare_lower(Index e, Index f) const { return pts->compare_xy((*cur_lo)[e], (*cur_lo)[f]); }
+    int side(Index f, Index e, bool upper_end) const {
+        return pts->orient((*cur_lo)[f], (*hi)[f], upper_end ? (*hi)[e] : (*cur_lo)[e]);
+    }
+    int side_of_point(Index e, Index p) const { return pts->orient((*cur_lo)[e], (*hi)[e], p); }
+    bool operator()(Index e, Index f) const { return passes_below(*this, e, f); }
+    bool operator()(Index e, At q) const { return side_of_point(e, q.p) > 0; }
+    bool operator()(At q, Index e) const { return side_of_point(e, q.p) < 0; }
 };
 
 // Points in lexicographic order (their event order); equal points are already one id.
@@ -274,7 +300,7 @@ void split_at_points(const P& pts, const Segments& segs, const std::vector<Index
         std::vector<Index> fill(start_count.begin(), start_count.end() - 1);
         for (size_t e = 0; e < m; ++e) starting[fill[rank[segs.lo[e]]]++] = static_cast<Index>(e);
     }
-    using Cmp = Below<P>;
+    using Cmp = BelowIn<AliveSegments<P>>;
     using Status = std::set<Index, Cmp, PoolAllocator<Index>>;
     NodePool pool(m);
     Status status(Cmp{&alive}, PoolAllocator<Index>(&pool));
@@ -582,7 +608,7 @@ void sweep_base_winding(const P& pts, const Net& net, const Around& ar,
         segs.up[e] = up;
     }
     AliveSegments<P> alive(pts, segs.lo, segs.hi);
-    using Cmp = Below<P>;
+    using Cmp = BelowIn<AliveSegments<P>>;
     NodePool pool(m);
     std::set<Index, Cmp, PoolAllocator<Index>> status(Cmp{&alive}, PoolAllocator<Index>(&pool));
     for (Index p : events) {
