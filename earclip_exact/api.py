@@ -7,11 +7,11 @@ from predicates import to_float
 from .triangulator import core
 from .triangulator.boundary import boundary_after_failure, ring_area_sign
 from .errors import InputError
+from .fill_rules import FILL_RULES, check_fill_rule
 from .triangulator.inputs import read_polygon
 from .result import Triangulation
 from .triangulator.core import triangulate_loops
 
-FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 
 def triangulate(rings, *, fill_rule=None, refine=False, points=None, method=None):
@@ -113,8 +113,7 @@ def triangulate_rings(rings, fill_rule="nonzero", *, refine=False):
 
 
 def _check_options(fill_rule, refine):
-    if fill_rule is not None and fill_rule not in FILL_RULES:
-        raise InputError(f"unknown fill_rule {fill_rule!r}; expected None or one of {FILL_RULES}")
+    check_fill_rule(fill_rule, allow_none=True)
     if refine is not False and refine is not True:
         raise InputError(f"refine must be True or False, got {refine!r}")
 

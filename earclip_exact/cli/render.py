@@ -3,6 +3,7 @@
 The triangles are validated first, and their defects are highlighted with a legend.
 """
 from ..errors import InputError
+from ..fill_rules import FILL_RULES
 
 
 def add_parser(subparsers):
@@ -15,7 +16,7 @@ def add_parser(subparsers):
     p.add_argument("-o", "--output", required=True, help="the SVG file to write ('-' for stdout)")
     p.add_argument("--width", type=int, default=800, help="picture width in pixels (default 800)")
     p.add_argument("--title", help="a caption (default: the file names)")
-    p.add_argument("--fill-rule", choices=("evenodd", "nonzero", "positive", "negative", "abs_geq_two"),
+    p.add_argument("--fill-rule", choices=FILL_RULES,
                    help="take the rings as given and validate against the region this rule fills")
     p.set_defaults(run=run)
     return p

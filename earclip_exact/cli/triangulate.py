@@ -3,7 +3,7 @@ import sys
 import time
 
 from ..errors import InputError
-from ..api import FILL_RULES
+from ..fill_rules import FILL_RULES
 from ..io.formats import polygon_from_json, read_json, write_json
 
 

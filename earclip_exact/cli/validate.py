@@ -8,6 +8,7 @@ import sys
 from fractions import Fraction
 
 from ..errors import InputError
+from ..fill_rules import FILL_RULES
 from ..io.formats import polygon_from_json, read_json
 
 
@@ -25,7 +26,7 @@ def add_parser(subparsers):
     p.add_argument("--no-steiner", action="store_true",
                    help="count triangle corners that are not input vertices as defects")
     p.add_argument("--max-defects", type=int, default=20, help="how many defects to list (default 20)")
-    p.add_argument("--fill-rule", choices=("evenodd", "nonzero", "positive", "negative", "abs_geq_two"),
+    p.add_argument("--fill-rule", choices=FILL_RULES,
                    help="take the rings as given and validate against the region this rule fills")
     p.set_defaults(run=run)
     return p

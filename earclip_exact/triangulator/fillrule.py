@@ -39,34 +39,8 @@ from predicates import orient2d
 from .arrangement import approximate, edge_grid, split_edges
 from .planar import Boundary, cancel_pieces, trace_loops
 from .witness import winding_left_of
-from ..errors import InputError
+from ..fill_rules import check_fill_rule, filling
 from .spatial import Grid
-
-FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
-
-
-def is_filled(w, fill_rule):
-    """True when winding number w belongs to the region under `fill_rule`.
-
-    Examples
-    --------
-    >>> [is_filled(w, "abs_geq_two") for w in (-2, -1, 0, 1, 2)]
-    [True, False, False, False, True]
-    >>> [is_filled(w, "evenodd") for w in (-1, 0, 1, 2, 3)]
-    [True, False, True, False, True]
-    """
-    if fill_rule == "evenodd":
-        return w % 2 == 1
-    if fill_rule == "nonzero":
-        return w != 0
-    if fill_rule == "positive":
-        return w > 0
-    if fill_rule == "negative":
-        return w < 0
-    if fill_rule == "abs_geq_two":
-        return w >= 2 or w <= -2
-    raise InputError(f"unknown fill rule {fill_rule!r}; expected one of {FILL_RULES}", "fill_rule")
-
 
 def read_rings_as_given(polygon):
     """Distinct points, their representatives, and the rings' directed edges as given.
@@ -243,10 +217,11 @@ def left_windings(net, points):
 def _kept_pieces(net, left, fill_rule):
     """Directed pieces where membership changes, with the region on their left."""
     kept = []
+    filled = filling(fill_rule)
     for (u, v), m in net.items():
         w_left = left[(u, v)]
-        inside_left = is_filled(w_left, fill_rule)
-        if inside_left != is_filled(w_left - m, fill_rule):
+        inside_left = filled(w_left)
+        if inside_left != filled(w_left - m):
             kept.append((u, v) if inside_left else (v, u))
     return kept
 
@@ -290,7 +265,7 @@ def build_fill_boundary(polygon, fill_rule):
     >>> sorted(len(loop) for loop in b.loops)
     [3, 3]
     """
-    is_filled(0, fill_rule)  # rejects an unknown rule
+    check_fill_rule(fill_rule)
     points, representative, edges = read_rings_as_given(polygon)
     return boundary_of_edges(points, representative, edges, len(polygon.xs), fill_rule)
 

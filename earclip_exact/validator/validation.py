@@ -61,6 +61,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..errors import InputError, TriangulationDefectError
+from ..fill_rules import check_fill_rule, filling
 from .chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
                              reduce_on_lines, triangle_edges)
 from .geometry import (beside, boxes, centroid_point, coverage_at, filled_boundary, find_ill_formed,
@@ -69,13 +70,6 @@ from .geometry import (beside, boxes, centroid_point, coverage_at, filled_bounda
 from .inputs import build_problem, with_points
 from .wellformed import a_proper_crossing, prove_well_formed
 
-FILL_RULES = {  # which winding numbers a fill rule fills
-    "evenodd": lambda w: w % 2 != 0,
-    "nonzero": lambda w: w != 0,
-    "positive": lambda w: w > 0,
-    "negative": lambda w: w < 0,
-    "abs_geq_two": lambda w: abs(w) >= 2,
-}
 MAX_CLASSIFIED = 500  # beyond this many mismatched pieces, the rest are reported unclassified
 
 
@@ -297,10 +291,7 @@ def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=N
     >>> validate(square, [[0, 2, 1], [0, 2, 3]]).defects[0].kind
     'clockwise_triangle'
     """
-    if fill_rule is not None:
-        if fill_rule not in FILL_RULES or not isinstance(fill_rule, str):
-            raise InputError(f"unknown fill rule {fill_rule!r}; expected one of {', '.join(FILL_RULES)}",
-                             "fill_rule")
+    check_fill_rule(fill_rule, allow_none=True)
     problem = build_problem(rings, triangles, vertices)
     return Validation(problem, allow_steiner, fill_rule).run()
 
@@ -361,7 +352,7 @@ class Validation:
         """
         p = self.problem
         raw = oriented_boundary_edges(p.rings, [1] * len(p.rings))
-        pieces = filled_boundary(p, raw, FILL_RULES[self.fill_rule])
+        pieces = filled_boundary(p, raw, filling(self.fill_rule))
         self.problem = p = with_points(p, {q for piece in pieces for q in piece})
         ids = {p.exact_point(i): i for i in range(len(p.xy))}
         u = [ids[a] if jump > 0 else ids[b] for (a, b), jump in pieces.items()]
