@@ -11,7 +11,7 @@ _EXPORTS = {
     "triangulate": "api", "triangulate_rings": "api", "earcut": "api",
     "triangulate_float64": "api", "Triangulation": "result", "refine": "mesh.refinement",
     "validate": "validator", "is_valid_triangulation": "validator",
-    "check_triangulation": "validator", "ValidationReport": "validator",
+    "check_triangulation": "validator", "ValidationReport": "validator", "DefectKind": "validator",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",
     "TriangulationDefectError": "errors", "check_rounded": "triangulator.fillrule",
     "RoundingReport": "triangulator.fillrule", "insert_points": "mesh.refinement",

@@ -1,5 +1,6 @@
 """The exact validator on hand-made cases whose answers are worked out by hand or with Fractions."""
 from fractions import Fraction as F
+import json
 import math
 
 import numpy as np
@@ -298,3 +299,14 @@ def test_fill_rules_on_overlapping_squares(rule, triangles, area):
     expected = 1 if rule == "evenodd" else -F(1, 2)  # the doubled middle counted once more; one half-square missing
     assert wrong.area_deviation == expected
     assert validate(OVERLAPPING, [], fill_rule="negative").valid
+
+
+def test_defect_kinds_are_an_enum_that_reads_as_its_name():
+    from earclip_exact import DefectKind
+    report = validate([[[0, 0], [2, 0], [2, 2], [0, 2]]], [[0, 2, 1], [0, 2, 3]])
+    kind = report.defects[0].kind
+    assert kind is DefectKind.CLOCKWISE_TRIANGLE
+    assert kind == "clockwise_triangle" and f"{kind}" == "clockwise_triangle"
+    assert {"clockwise_triangle": 1}[kind] == 1  # hashes as its name
+    assert json.loads(json.dumps(report.to_json()))["defects"][0]["kind"] == "clockwise_triangle"
+    assert set(report.counts()) <= {k.value for k in DefectKind}

@@ -7,6 +7,7 @@ May import only: ``predicates``' public API, ``earclip_exact.errors``, numpy and
 library. It shares no code with the triangulator, so that a bug in one cannot hide a bug in the
 other (``tests/test_import_graph.py`` checks it).
 """
-from .validation import ValidationReport, check_triangulation, is_valid_triangulation, validate
+from .validation import (Defect, DefectKind, ValidationReport, check_triangulation, is_valid_triangulation,
+                         validate)
 
-__all__ = ["ValidationReport", "check_triangulation", "is_valid_triangulation", "validate"]
+__all__ = ["Defect", "DefectKind", "ValidationReport", "check_triangulation", "is_valid_triangulation", "validate"]

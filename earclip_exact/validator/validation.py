@@ -56,6 +56,7 @@ classified by the exact value of cov - w just beside it (a symbolically perturbe
 is a ``gap`` (region not covered), above 0 an ``excess`` (covered twice, or outside the region).
 """
 from dataclasses import dataclass, field
+from enum import Enum
 from fractions import Fraction
 
 import numpy as np
@@ -73,11 +74,31 @@ from .wellformed import a_proper_crossing, prove_well_formed
 MAX_CLASSIFIED = 500  # beyond this many mismatched pieces, the rest are reported unclassified
 
 
+class DefectKind(str, Enum):
+    """What a defect is. A ``str`` (``kind == "gap"``, JSON and dict keys see the plain name)."""
+
+    CLOCKWISE_TRIANGLE = "clockwise_triangle"
+    ZERO_AREA_TRIANGLE = "zero_area_triangle"
+    OUTSIDE_REGION = "outside_region"
+    OVERLAP = "overlap"
+    GAP = "gap"
+    EXCESS = "excess"
+    BOUNDARY_MISMATCH = "boundary_mismatch"
+    STEINER_POINT = "steiner_point"
+    T_JUNCTION = "t_junction"
+    ILL_FORMED_INPUT = "ill_formed_input"
+
+    __hash__ = str.__hash__  # hash as the plain name, so either finds a dict entry
+
+    def __str__(self):
+        return self.value
+
+
 @dataclass(frozen=True)
 class Defect:
-    """Base class of what the validator reports; ``kind`` names it."""
+    """Base class of what the validator reports; ``kind`` (a DefectKind) names it."""
 
-    kind: str
+    kind: DefectKind
 
     def __str__(self):
         return self.kind.replace("_", " ")
@@ -94,8 +115,9 @@ class TriangleDefect(Defect):
     corners: tuple = ()
 
     def __str__(self):
-        what = {"clockwise_triangle": "is clockwise", "zero_area_triangle": "has zero area",
-                "outside_region": "lies outside the region"}.get(self.kind, self.kind)
+        what = {DefectKind.CLOCKWISE_TRIANGLE: "is clockwise",
+                DefectKind.ZERO_AREA_TRIANGLE: "has zero area",
+                DefectKind.OUTSIDE_REGION: "lies outside the region"}.get(self.kind, self.kind)
         return f"triangle {self.triangle} {what}: corners {format_points(self.corners)}"
 
 
@@ -128,8 +150,8 @@ class BoundaryDefect(Defect):
     boundary_multiplicity: int = 0
 
     def __str__(self):
-        what = {"gap": "gap (not covered)", "excess": "excess (covered twice or outside)"}.get(
-            self.kind, "boundary mismatch")
+        what = {DefectKind.GAP: "gap (not covered)",
+                DefectKind.EXCESS: "excess (covered twice or outside)"}.get(self.kind, "boundary mismatch")
         return (f"{what} on the {self.side or 'unknown'} of the segment {format_points((self.start, self.end))}"
                 f" (triangle edges {self.triangle_multiplicity}, region boundary {self.boundary_multiplicity})")
 
@@ -207,8 +229,8 @@ class ValidationReport:
         """Number of defects per kind (T-junctions and Steiner points included under their kinds)."""
         out = {}
         for d in self.defects + self.t_junctions + ([] if any(
-                d.kind == "steiner_point" for d in self.defects) else self.steiner_points):
-            out[d.kind] = out.get(d.kind, 0) + 1
+                d.kind == DefectKind.STEINER_POINT for d in self.defects) else self.steiner_points):
+            out[d.kind.value] = out.get(d.kind.value, 0) + 1
         return out
 
     def to_json(self):
@@ -289,7 +311,7 @@ def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=N
     >>> report.valid, report.area_deviation, sorted(report.counts())
     (False, Fraction(-2, 1), ['gap'])
     >>> validate(square, [[0, 2, 1], [0, 2, 3]]).defects[0].kind
-    'clockwise_triangle'
+    <DefectKind.CLOCKWISE_TRIANGLE: 'clockwise_triangle'>
     """
     check_fill_rule(fill_rule, allow_none=True)
     problem = build_problem(rings, triangles, vertices)
@@ -331,7 +353,7 @@ class Validation:
         else:
             overlaps = overlapping_pairs(p, ccw_tri[nondegenerate])
         for i, j in nondegenerate[overlaps].tolist():
-            self.defects.append(OverlapDefect("overlap", (min(i, j), max(i, j))))
+            self.defects.append(OverlapDefect(DefectKind.OVERLAP, (min(i, j), max(i, j))))
         winding = []
         if pieces or self.defects:
             suspects = np.unique(np.concatenate([np.flatnonzero(signs <= 0),
@@ -362,7 +384,7 @@ class Validation:
     def report_bad_orientations(self, signs):
         p = self.problem
         for t in np.flatnonzero(signs <= 0).tolist():
-            kind = "clockwise_triangle" if signs[t] < 0 else "zero_area_triangle"
+            kind = DefectKind.CLOCKWISE_TRIANGLE if signs[t] < 0 else DefectKind.ZERO_AREA_TRIANGLE
             corners = tuple(p.exact_point(v) for v in p.triangles[t].tolist())
             self.defects.append(TriangleDefect(kind, t, corners))
 
@@ -373,7 +395,7 @@ class Validation:
         by_point = {}
         for k in new.tolist():
             by_point.setdefault(int(corners[k]), []).append(k // 3)
-        found = [SteinerPoint("steiner_point", p.exact_point(v), tuple(sorted(set(ts))))
+        found = [SteinerPoint(DefectKind.STEINER_POINT, p.exact_point(v), tuple(sorted(set(ts))))
                  for v, ts in sorted(by_point.items())]
         if not self.allow_steiner:
             self.defects.extend(found)
@@ -395,28 +417,28 @@ class Validation:
                 p, self.boundary, self.suspect_box(tri[suspects], pieces))
         winding = []
         if ill is not None:
-            winding.append(IllFormedInput("ill_formed_input", ill[0], ill[1]))
+            winding.append(IllFormedInput(DefectKind.ILL_FORMED_INPUT, ill[0], ill[1]))
             self.defects.extend(winding)
         tri_box = boxes(p.xy, tri[:, 0], tri[:, 1], tri[:, 2]) if len(tri) else None
         for n, piece in enumerate(pieces):
             base = dict(start=piece.start, end=piece.end, triangle_multiplicity=piece.triangle_mult,
                         boundary_multiplicity=piece.boundary_mult)
             if n >= MAX_CLASSIFIED:
-                self.defects.append(BoundaryDefect("boundary_mismatch", **base))
+                self.defects.append(BoundaryDefect(DefectKind.BOUNDARY_MISMATCH, **base))
                 continue
             for side_sign, side in ((1, "left"), (-1, "right")):
                 point = beside(piece.start, piece.end, side_sign)
                 cov = coverage_at(p, tri, signs, tri_box, point) if tri_box is not None else 0
                 value = cov - winding_at(p, self.boundary, edge_box, point)
                 if value:
-                    kind = "gap" if value < 0 else "excess"
+                    kind = DefectKind.GAP if value < 0 else DefectKind.EXCESS
                     self.defects.append(BoundaryDefect(kind, side=side, value=value, **base))
         touched = np.unique(np.flatnonzero(survived) // 3)
         for t in touched[signs[touched] > 0][:MAX_CLASSIFIED].tolist():
             w = winding_at(p, self.boundary, edge_box, centroid_point(p, tri[t].tolist()))
             if w != 1:
                 corners = tuple(p.exact_point(v) for v in tri[t].tolist())
-                self.defects.append(TriangleDefect("outside_region", t, corners))
+                self.defects.append(TriangleDefect(DefectKind.OUTSIDE_REGION, t, corners))
         return winding
 
     def find_ill_formed_quickly(self):
@@ -462,7 +484,7 @@ class Validation:
             used_input = np.flatnonzero(p.is_input & used)
             for v, e in points_inside_edges(p, used_input, tri_u[edges], tri_v[edges]):
                 found.add((v, int(edges[e])))
-        return [TJunction("t_junction", int(p.first_row[v]), p.exact_point(v), e // 3, e % 3)
+        return [TJunction(DefectKind.T_JUNCTION, int(p.first_row[v]), p.exact_point(v), e // 3, e % 3)
                 for v, e in sorted(found, key=lambda ve: (ve[1], ve[0]))]
 
     def missing_boundary_corners(self):
