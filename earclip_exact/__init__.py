@@ -13,7 +13,7 @@ _EXPORTS = {
     "validate": "validator", "is_valid_triangulation": "validator",
     "check_triangulation": "validator", "ValidationReport": "validator", "DefectKind": "validator",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",
-    "TriangulationDefectError": "errors", "check_rounded": "triangulator.fillrule",
+    "TriangulationDefectError": "errors", "InternalError": "errors", "check_rounded": "triangulator.fillrule",
     "RoundingReport": "triangulator.fillrule", "insert_points": "mesh.refinement",
     "quality_report": "mesh.quality",
 }

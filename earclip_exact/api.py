@@ -6,12 +6,11 @@ from predicates import to_float
 
 from .triangulator import core
 from .triangulator.boundary import boundary_after_failure, ring_area_sign
-from .errors import InputError
+from .errors import InputError, InternalError
 from .fill_rules import FILL_RULES, check_fill_rule
 from .triangulator.inputs import read_polygon
 from .result import Triangulation
 from .triangulator.core import triangulate_loops
-
 
 
 def triangulate(rings, *, fill_rule=None, refine=False, points=None, method=None):
@@ -63,6 +62,8 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None, method=None
     InvalidPolygonError
         Under the strict rule, the winding number is outside {0, 1} somewhere; the error carries
         an exact ``witness`` point and its ``winding`` number.
+    InternalError
+        A bug (never the input's fault); it carries the input read, to be reported.
 
     Examples
     --------
@@ -78,12 +79,13 @@ def triangulate(rings, *, fill_rule=None, refine=False, points=None, method=None
     _check_options(fill_rule, refine)
     method = _check_method(method)
     polygon = read_polygon(rings)
-    if fill_rule is None:
-        result = _triangulate_strict(polygon, method)
-    else:
-        from .triangulator.fillrule import build_fill_boundary
-        result = _finish(polygon, build_fill_boundary(polygon, fill_rule), method)
     points = None if points is None else list(points)
+    try:
+        result = (_triangulate_strict(polygon, method) if fill_rule is None
+                  else _triangulate_filled(polygon, fill_rule, method))
+    except InternalError as exc:
+        raise exc.attach_input("triangulate", rings=_as_read(polygon), fill_rule=fill_rule, refine=refine,
+                               points=points, method=method)
     if points:
         from .mesh.refinement import insert_points
         return insert_points(result, points)  # inserting ends with a full pass of flips
@@ -133,6 +135,25 @@ def _triangulate_strict(polygon, method="auto"):
     if not core.is_failure(raw):
         return _result(polygon, core.triangles_of(raw).copy())
     return _finish(polygon, boundary_after_failure(polygon, raw), method)
+
+
+def _triangulate_filled(polygon, fill_rule, method="auto"):
+    """A fill rule: the rings as given, the boundary of the exact arrangement, then the core."""
+    from .triangulator.fillrule import build_fill_boundary
+    return _finish(polygon, build_fill_boundary(polygon, fill_rule), method)
+
+
+def _as_read(polygon):
+    """The rings as read, exact, in a form ``triangulate`` takes back with the same ring roles."""
+    rings = [[(polygon.xs[i], polygon.ys[i]) for i in polygon.ring_range(r)] for r in range(polygon.ring_count)]
+    if polygon.is_outer == [True] + [False] * (len(rings) - 1):
+        return rings
+    polygons = []
+    for ring, outer in zip(rings, polygon.is_outer):
+        if outer or not polygons:
+            polygons.append([])
+        polygons[-1].append(ring)
+    return {"type": "MultiPolygon", "coordinates": polygons}
 
 
 def _finish(polygon, boundary, method="auto"):

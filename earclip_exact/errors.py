@@ -66,21 +66,26 @@ class TriangulationDefectError(EarclipError, ValueError):
 
 
 class InternalError(AssertionError):
-    """A bug in earclip_exact: an invariant of the triangulator failed (never expected).
+    """A bug in earclip_exact: a check that a proof says cannot fail, failed (never the input's fault).
 
-    Not an ``EarclipError``: no input is supposed to cause it. It carries what is needed to
-    reproduce it; please report it with ``points`` and ``loops``.
+    Not an ``EarclipError``: no input is supposed to cause it. Raised by the compiled core's glue,
+    the fill-rule builder and the witness search; the public call that was running attaches its
+    input on the way out (``attach_input``), so that ``reproduce()`` repeats it exactly.
 
     Attributes
     ----------
     stage : str
-        Where it failed (e.g. ``"core"``).
+        Where it failed: ``"core"``, ``"fill rule"``, ``"witness search"``, ...
     where : tuple of int
         Point ids (or counts) that the failing check names.
     points : list of tuple
         The exact points handed to that stage.
     loops : list of list of int
         The loops of point ids handed to that stage.
+    call : str or None
+        The public function that was running (``"triangulate"``), once attached.
+    input : dict or None
+        Its arguments, with the rings as lists of exact ``(x, y)`` as read, once attached.
     """
 
     def __init__(self, message, stage="core", where=(), points=None, loops=None):
@@ -88,5 +93,32 @@ class InternalError(AssertionError):
         self.where = tuple(where)
         self.points = points
         self.loops = loops
+        self.detail = message
+        self.call = None
+        self.input = None
         super().__init__(f"internal error in the {stage} (a bug, please report it with the input): "
                          f"{message}" + (f"; at {list(self.where)}" if self.where else ""))
+
+    def attach_input(self, call, **arguments):
+        """Record the public call and its arguments (the first caller to attach wins)."""
+        if self.input is None:
+            self.call = call
+            self.input = arguments
+            self.args = (f"{self.args[0]}; the input: {self.reproduce()}",)
+        return self
+
+    def reproduce(self):
+        """A Python expression that repeats the failing call, e.g. ``triangulate([[(0, 0), ...]])``.
+
+        Examples
+        --------
+        >>> e = InternalError("no ear in a ring of 4 nodes", "clip")
+        >>> e.attach_input("triangulate", rings=[[(0, 0), (1, 0), (0, 1)]], fill_rule=None).reproduce()
+        'triangulate([[(0, 0), (1, 0), (0, 1)]], fill_rule=None)'
+        """
+        if self.input is None:
+            return None
+        arguments = dict(self.input)
+        rings = arguments.pop("rings", None)
+        parts = ([repr(rings)] if rings is not None else []) + [f"{k}={v!r}" for k, v in arguments.items()]
+        return f"{self.call}({', '.join(parts)})"

@@ -8,7 +8,7 @@ import argparse
 import importlib
 import sys
 
-from ..errors import EarclipError, InvalidPolygonError, TriangulationDefectError
+from ..errors import EarclipError, InternalError, InvalidPolygonError, TriangulationDefectError
 
 COMMANDS = ("demo", "triangulate", "validate", "render")
 
@@ -36,6 +36,9 @@ def main(argv=None):
         return 2
     try:
         return args.run(args)
+    except InternalError as exc:  # a bug, never the input's fault; the message names the input
+        print(f"earclip-exact {args.command}: {exc}", file=sys.stderr)
+        return 3
     except (InvalidPolygonError, TriangulationDefectError) as exc:
         print(f"earclip-exact {args.command}: {exc}", file=sys.stderr)
         return 1

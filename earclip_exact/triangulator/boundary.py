@@ -161,7 +161,7 @@ def boundary_after_failure(polygon, failure):
     def fail(reason, bases, origins, found=None):
         found = found or find_witness(bases, rings.edges, points)
         if found is None:  # cannot happen: the checks only fail where w leaves {0, 1}
-            raise AssertionError(f"no witness found for an ill-formed polygon ({reason})")
+            raise InternalError(f"no witness found for an ill-formed polygon ({reason})", "witness search")
         witness, w = found
         origin = sorted({_origin_of(polygon, i) for i in origins})
         raise InvalidPolygonError(reason, witness, w, rings=sorted({r for r, _ in origin}),
@@ -174,7 +174,7 @@ def boundary_after_failure(polygon, failure):
         p = vertex(where[0])
         fail(message, [p], _edges_through(polygon, p))
     if status != core.CROSSING:
-        raise AssertionError(f"unexpected status {status} from the compiled pre-pass: {message}")
+        raise InternalError(f"unexpected status {status}: {message}", "core")
     a, b, c, d = (tuple(map(Fraction, vertex(i))) for i in where[:4])
     x = _crossing_point(a, b, c, d)
     involved = list(where[4:6])

@@ -39,6 +39,7 @@ from predicates import orient2d
 from .arrangement import approximate, edge_grid, split_edges
 from .planar import Boundary, cancel_pieces, trace_loops
 from .witness import winding_left_of
+from ..errors import InternalError
 from ..fill_rules import check_fill_rule, filling
 from .spatial import Grid
 
@@ -149,7 +150,7 @@ def _assign_sectors(v, star, start, w_before, left, points):
     """Spread w around v from the sector just clockwise of piece `start`; record w left of pieces.
 
     ``left[(u, x)]`` is w on the left of the piece keyed (u, x) with u < x, directed u -> x.
-    Raises AssertionError when a value already known disagrees (a bug, never expected).
+    Raises InternalError when a value already known disagrees (a bug, never expected).
     """
     count = len(star.order)
     w = w_before
@@ -163,10 +164,10 @@ def _assign_sectors(v, star, start, w_before, left, points):
         if known is None:
             left[key] = value
         elif known != value:
-            raise AssertionError(f"fill rule: winding numbers disagree around point {points[v]}")
+            raise InternalError(f"winding numbers disagree around point {points[v]}", "fill rule")
         w = after
     if w != w_before:
-        raise AssertionError(f"fill rule: the pieces around point {points[v]} do not balance")
+        raise InternalError(f"the pieces around point {points[v]} do not balance", "fill rule")
 
 
 def left_windings(net, points):
