@@ -133,6 +133,25 @@ def locate_point_segment(p, a, b):
     return SegmentLocation.BEYOND
 
 
+def on_open_segment(p, a, b):
+    """True when p lies in the open segment ab (on it, and neither a nor b); False for a == b.
+
+    The yes/no form of ``locate_point_segment(p, a, b) is SegmentLocation.INTERIOR``, with one
+    orient2d and, only for collinear p, exact comparisons of coordinates.
+
+    Examples
+    --------
+    >>> [on_open_segment(p, (0, 0), (2, 2)) for p in [(1, 1), (0, 0), (3, 3), (1, 0)]]
+    [True, False, False, False]
+    """
+    if orient2d(a, b, p) != 0:
+        return False
+    p = _point(p, "p")
+    a = _point(a, "a")
+    b = _point(b, "b")
+    return p != a and p != b and _in_closed_box(p, a, b)
+
+
 def point_in_triangle(p, a, b, c):
     """Where p lies relative to the closed triangle abc, of either orientation.
 
@@ -201,6 +220,26 @@ def classify_segments(a, b, c, d):
     if o1 and o2 and o3 and o4:
         return SegmentIntersection.CROSSING
     return SegmentIntersection.TOUCHING
+
+
+def segments_cross(a, b, c, d):
+    """True when the segments ab and cd cross properly: one common point, interior to both.
+
+    The yes/no form of ``classify_segments(a, b, c, d) is SegmentIntersection.CROSSING``: four
+    orient2d signs, each pair of endpoints strictly on opposite sides of the other's line.
+
+    Examples
+    --------
+    >>> segments_cross((0, 0), (2, 2), (0, 2), (2, 0)), segments_cross((0, 0), (2, 2), (1, 1), (2, 0))
+    (True, False)
+    """
+    o1 = orient2d(a, b, c)
+    o2 = orient2d(a, b, d)
+    if o1 == 0 or o2 == 0 or o1 == o2:
+        return False
+    o3 = orient2d(c, d, a)
+    o4 = orient2d(c, d, b)
+    return o3 != 0 and o4 != 0 and o3 != o4
 
 
 def locate_in_sector(p, apex, first, second):
@@ -288,5 +327,5 @@ def intersection_point(a, b, c, d):
 
 
 __all__ = ["SegmentLocation", "TriangleLocation", "SegmentIntersection", "SectorLocation",
-           "same_point", "compare_xy", "locate_point_segment", "point_in_triangle",
-           "classify_segments", "locate_in_sector", "intersection_point"]
+           "same_point", "compare_xy", "locate_point_segment", "on_open_segment", "point_in_triangle",
+           "classify_segments", "segments_cross", "locate_in_sector", "intersection_point"]

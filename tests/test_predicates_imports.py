@@ -1,5 +1,6 @@
 """The predicates package follows its import rules: nothing from the rest of the project, gmpy2 only
-in _exact.py, numpy only behind the batch forms (batch.py and the expansions it uses).
+in _exact.py, numpy only behind the batch forms (batch.py and the expansions it uses) and the
+ring orientation (area.py, one vectorized pass over a ring's vertices).
 """
 import ast
 from pathlib import Path
@@ -8,7 +9,7 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "predicates"
 GMPY2_MODULES = {"_exact.py"}
-NUMPY_MODULES = {"batch.py", "_expansion.py"}
+NUMPY_MODULES = {"batch.py", "_expansion.py", "area.py"}  # area.py: one vectorized pass over a ring
 
 
 def imported_roots(path):
