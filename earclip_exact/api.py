@@ -2,10 +2,10 @@
 from fractions import Fraction
 
 import numpy as np
-from predicates import to_float
+from predicates import ring_orientation, to_float
 
 from .triangulator import core
-from .triangulator.boundary import boundary_after_failure, ring_area_sign
+from .triangulator.boundary import boundary_after_failure
 from .errors import InputError, InternalError
 from .fill_rules import FILL_RULES, check_fill_rule
 from .triangulator.inputs import read_polygon
@@ -131,7 +131,7 @@ def _check_method(method):
 def _triangulate_strict(polygon, method="auto"):
     """The strict rule: one call of the compiled pipeline; on a failure, the error with its
     witness, or (three edges crossing at one point) the exact arrangement's boundary."""
-    raw = core.triangulate_strict(polygon, ring_area_sign, method)
+    raw = core.triangulate_strict(polygon, ring_orientation, method)
     if not core.is_failure(raw):
         return _result(polygon, core.triangles_of(raw).copy())
     return _finish(polygon, boundary_after_failure(polygon, raw), method)

@@ -98,7 +98,19 @@ def to_fraction(value):
 
 
 def to_float(value):
-    """Round an exact number to the nearest float64 (ties to even); overflow gives +-inf."""
+    """Round an exact number to the nearest float64 (ties to even); overflow gives +-inf.
+
+    The one float approximation of the project: floats pass through, Fractions are divided
+    directly (both correctly rounded); anything else goes through mpq.
+    """
+    kind = type(value)
+    if kind is float and value - value == 0.0:
+        return value
+    if kind is Fraction:
+        try:
+            return float(value)
+        except OverflowError:
+            return math.inf if value > 0 else -math.inf
     value = to_exact(value)
     try:
         return float(value)

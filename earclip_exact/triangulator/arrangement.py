@@ -16,15 +16,10 @@ import math
 from fractions import Fraction
 
 import numpy as np
-from predicates import orient2d
+from predicates import orient2d, to_float
 
+from .planar import bounding_box
 from .spatial import Grid
-
-
-def _bounding_box(points):
-    xs = [p[0] for p in points]
-    ys = [p[1] for p in points]
-    return min(xs), min(ys), max(xs), max(ys)
 
 
 def _strictly_inside(p, a, b):
@@ -132,7 +127,7 @@ def edge_grid(points, edges, sized_to_edges=True):
     """
     boxes = _edge_boxes(points, edges)
     cells = _cell_count(boxes) if sized_to_edges else len(edges)
-    grid = Grid(*_bounding_box(points), cells)
+    grid = Grid(*bounding_box(points), cells)
     for k, box in enumerate(boxes):
         grid.add_box(k, *box)
     return grid, boxes
@@ -146,22 +141,12 @@ def _edge_boxes(points, edges):
     return boxes
 
 
-def approximate(value):
-    """Nearest float64 of an exact number, +-inf beyond the float range (still monotone)."""
-    if type(value) is float:
-        return value
-    try:
-        return float(value)
-    except OverflowError:
-        return math.inf if value > 0 else -math.inf
-
-
 def _lexicographic_key(p):
     """Sort key for exact (x, y) order: float approximations decide first (rounding is
     monotone), the exact numbers only on ties (a Fraction against a float is slow to compare)."""
     x, y = p
-    return (x if type(x) is float else approximate(x), x,
-            y if type(y) is float else approximate(y), y)
+    return (x if type(x) is float else to_float(x), x,
+            y if type(y) is float else to_float(y), y)
 
 
 def _cell_count(boxes):
@@ -174,7 +159,7 @@ def _cell_count(boxes):
     """
     n = len(boxes)
     # Halved float approximations (no overflow in the differences): the grid is a filter only.
-    box = np.array([[0.5 * approximate(v) for v in b] for b in boxes], dtype=np.float64)
+    box = np.array([[0.5 * to_float(v) for v in b] for b in boxes], dtype=np.float64)
     with np.errstate(all="ignore"):  # an infinite mean only means: keep n cells
         width = float(box[:, 2].max() - box[:, 0].min())
         height = float(box[:, 3].max() - box[:, 1].min())

@@ -36,45 +36,13 @@ in area is rejected wherever its lobes make w leave {0, 1}.
 from fractions import Fraction
 
 import numpy as np
-from predicates import orient2d
+from predicates import orient2d, ring_orientation
 
 from ..errors import InternalError, InvalidPolygonError
 from . import core
 from .fillrule import WindingOutOfRange, boundary_of_edges
 from .planar import Boundary
 from .witness import find_witness
-
-_EPS = 2.0 ** -53
-
-
-def ring_area_sign(xs, ys):
-    """Sign (-1, 0, 1) of the exact signed area of a closed ring given by coordinate lists."""
-    n = len(xs)
-    if n < 3:
-        return 0
-    if all(type(v) is float for v in xs) and all(type(v) is float for v in ys):
-        x = np.array(xs)
-        y = np.array(ys)
-        xn = np.roll(x, -1)
-        yn = np.roll(y, -1)
-        with np.errstate(all="ignore"):
-            left = x * yn
-            right = xn * y
-            area = float(np.sum(left - right))
-            magnitude = float(np.sum(np.abs(left)) + np.sum(np.abs(right)))
-        # Every product and difference rounds with relative error eps, the sum adds at most
-        # (n - 1) eps of the magnitude; (n + 3) eps (1 + 1e-3) bounds it all for n < 2**40.
-        if 2.0 ** -800 <= magnitude <= 2.0 ** 1000 and n < 2 ** 40:
-            bound = (n + 3) * _EPS * magnitude * 1.001
-            if area > bound:
-                return 1
-            if area < -bound:
-                return -1
-    total = Fraction(0)
-    for i in range(n):
-        j = i + 1 if i + 1 < n else 0
-        total += Fraction(xs[i]) * Fraction(ys[j]) - Fraction(xs[j]) * Fraction(ys[i])
-    return (total > 0) - (total < 0)
 
 
 class _Rings:
@@ -101,7 +69,7 @@ class _Rings:
             order = self._clean(polygon.ring_range(ring))
             if len(order) < 2:
                 continue
-            sign = ring_area_sign([xs[i] for i in order], [ys[i] for i in order])
+            sign = ring_orientation([xs[i] for i in order], [ys[i] for i in order])
             want = 1 if polygon.is_outer[ring] else -1
             steps = [(order[k], order[(k + 1) % len(order)]) for k in range(len(order))]
             for i, j in steps:
@@ -135,7 +103,7 @@ def build_boundary(polygon):
     InvalidPolygonError
         When the winding number is outside {0, 1} somewhere.
     """
-    result = core.boundary_strict(polygon, ring_area_sign)
+    result = core.boundary_strict(polygon, ring_orientation)
     if not core.is_failure(result):
         n = len(polygon.xs)
         return Boundary(list(zip(polygon.xs, polygon.ys)), list(range(n)), result)

@@ -34,9 +34,9 @@ import functools
 import math
 from fractions import Fraction
 
-from predicates import orient2d
+from predicates import on_open_segment, orient2d, to_float
 
-from .arrangement import approximate, edge_grid, split_edges
+from .arrangement import edge_grid, split_edges
 from .planar import Boundary, cancel_pieces, trace_loops
 from .witness import winding_left_of
 from ..errors import InternalError
@@ -73,7 +73,7 @@ def read_rings_as_given(polygon):
 
 def approximations(points):
     """Float approximations of the points: rounding is monotone, so a < b when float(a) < float(b)."""
-    return [(approximate(x), approximate(y)) for x, y in points]
+    return [(to_float(x), to_float(y)) for x, y in points]
 
 
 def _in_lower_half(c, q, fc, fq):
@@ -367,11 +367,6 @@ def _separated(t, u):
     return False
 
 
-def _on_open_edge(v, a, b):
-    return v != a and v != b and orient2d(a, b, v) == 0 and (
-        min(a[0], b[0]) <= v[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= v[1] <= max(a[1], b[1]))
-
-
 def check_rounded(triangulation):
     """Decide exactly whether the triangulation is still a valid mesh on its float64 vertices.
 
@@ -451,12 +446,12 @@ def _find_overlaps(triangles, rounded, affected, bad):
                 overlaps.add((min(j, k), max(j, k)))
         for v in set(vertex_grid.query_box(*boxes[k])):
             p = rounded[v]
-            if any(_on_open_edge(p, tk[e], tk[(e + 1) % 3]) for e in range(3)):
+            if any(on_open_segment(p, tk[e], tk[(e + 1) % 3]) for e in range(3)):
                 t_junctions.add((v, k))
         for v in triangles[k]:  # a moved vertex on an edge of an unaffected triangle
             p = rounded[v]
             for j in set(grid.query_box(p[0], p[1], p[0], p[1])):
                 tj = [rounded[u] for u in triangles[j]]
-                if any(_on_open_edge(p, tj[e], tj[(e + 1) % 3]) for e in range(3)):
+                if any(on_open_segment(p, tj[e], tj[(e + 1) % 3]) for e in range(3)):
                     t_junctions.add((v, j))
     return sorted(overlaps), sorted(t_junctions)

@@ -13,13 +13,12 @@ import math
 
 import numpy as np
 
-from predicates import intersection_point, orient2d, orient2d_batch
+from predicates import intersection_point, orient2d, orient2d_batch, ring_orientation
+from predicates import ring_orientations as ring_orientations_of
 
 from .chain import next_in_ring
 
-_DEKKER_SPLITTER = 134217729.0  # 2**27 + 1
 _MAX_CELLS = 64  # a box over more grid cells than this is paired directly
-_SAFE_LOW, _SAFE_HIGH = 2.0 ** -400, 2.0 ** 400  # where two_product is exact and fsum cannot underflow
 
 
 def orient_rows(problem, i, j, k):
@@ -45,63 +44,19 @@ def orient_rows_shared(problem, i, j, k):
 def ring_orientations(problem, rings):
     """Sign of the exact signed area of each ring (+1 counter-clockwise, -1 clockwise, 0 zero area).
 
-    With float coordinates in [2**-400, 2**400] (or zero), each cross product x_i * y_j is split
-    exactly into two floats (Dekker), and math.fsum, which rounds the exact sum of its floats
-    correctly, gives each ring's doubled area with the right sign. Otherwise Fractions decide.
+    ``predicates.ring_orientations`` decides it (a proven float filter, then exact expansions).
     """
-    signs = [0] * len(rings)
-    fast = []
-    for k, ids in enumerate(rings):
-        if len(ids) < 3:
-            continue
-        if problem.float_exact:
-            fast.append(k)
-        else:
-            signs[k] = exact_ring_orientation(problem, ids)
-    if not fast:
-        return signs
-    ids = np.concatenate([rings[k] for k in fast])
-    nxt = ids[next_in_ring([len(rings[k]) for k in fast])]
-    x, y = problem.xy[ids, 0], problem.xy[ids, 1]
-    x2, y2 = problem.xy[nxt, 0], problem.xy[nxt, 1]
-    mags = np.abs(np.concatenate([x, y]))
-    mags = mags[mags != 0]
-    if mags.size and (mags.min() < _SAFE_LOW or mags.max() > _SAFE_HIGH):
-        for k in fast:
-            signs[k] = exact_ring_orientation(problem, rings[k])
-        return signs
-    p1, e1 = two_product(x, y2)
-    p2, e2 = two_product(x2, y)
-    terms = np.stack([p1, e1, -p2, -e2], axis=1).tolist()
-    start = 0
-    for k in fast:
-        n = len(rings[k])
-        total = math.fsum(t for row in terms[start:start + n] for t in row)
-        signs[k] = (total > 0) - (total < 0)
-        start += n
+    if not rings:
+        return []
+    if problem.float_exact:
+        ids = np.concatenate(rings)
+        starts = np.cumsum([0] + [len(ids_k) for ids_k in rings])
+        return ring_orientations_of(problem.xy[ids, 0], problem.xy[ids, 1], starts).tolist()
+    signs = []
+    for ids in rings:
+        pts = [problem.exact_point(i) for i in ids.tolist()]
+        signs.append(int(ring_orientation([x for x, _ in pts], [y for _, y in pts])))
     return signs
-
-
-def exact_ring_orientation(problem, ids):
-    """Sign of a ring's signed area in Fractions."""
-    if len(ids) < 3:
-        return 0
-    pts = [problem.exact_point(i) for i in ids.tolist()]
-    total = sum(p[0] * q[1] - p[1] * q[0] for p, q in zip(pts, pts[1:] + pts[:1]))
-    return (total > 0) - (total < 0)
-
-
-def two_product(a, b):
-    """Dekker's exact product: a * b == p + e exactly for float arrays within the safe range."""
-    p = a * b
-    c = _DEKKER_SPLITTER * a
-    ah = c - (c - a)
-    al = a - ah
-    c = _DEKKER_SPLITTER * b
-    bh = c - (c - b)
-    bl = b - bh
-    e = al * bl - (((p - ah * bh) - al * bh) - ah * bl)
-    return p, e
 
 
 def boxes(xy, *corner_ids):
