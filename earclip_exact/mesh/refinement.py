@@ -58,8 +58,6 @@ The flips run in the compiled core (``triangulator/csrc/refine.hpp``, through
 the GIL-free float path, anything else (big integers, Fractions, crossing points) the exact path
 with callbacks to ``predicates``. Both are one implementation, so their results are identical.
 """
-from fractions import Fraction
-import numbers
 import sys
 
 import numpy as np
@@ -69,6 +67,7 @@ from predicates import Sign, orient2d, to_float
 from ..errors import InputError
 from ..result import Triangulation
 from ..triangulator.core import refine_triangles
+from ..triangulator.inputs import read_point
 
 ZERO = Sign.ZERO
 NEGATIVE = Sign.NEGATIVE
@@ -143,13 +142,13 @@ def insert_points(triangulation, points):
     >>> from earclip_exact.api import triangulate
     >>> t = insert_points(triangulate([[(0, 0), (2, 0), (2, 2), (0, 2)]]), [(1, 1)])
     >>> t.points[-1], len(t.triangles)
-    ((1, 1), 4)
+    ((1.0, 1.0), 4)
     >>> insert_points(t, [(3, 1)])
     Traceback (most recent call last):
     ...
-    earclip_exact.errors.InputError: point 0: (3, 1) lies outside the region
+    earclip_exact.errors.InputError: point 0: (3.0, 1.0) lies outside the region
     """
-    new = [read_point(p, k) for k, p in enumerate(points)]
+    new = [read_point(p, f"point {k}") for k, p in enumerate(points)]
     exact_points = list(triangulation.points) + new
     mesh = SplitMesh(triangulation.triangles, triangulation.vertices, exact_points,
                      capacity=len(triangulation.triangles) + 2 * len(new))
@@ -159,29 +158,6 @@ def insert_points(triangulation, points):
     rows = np.array([(to_float(x), to_float(y)) for x, y in new], dtype=np.float64).reshape(-1, 2)
     return Triangulation(np.vstack([triangulation.vertices, rows]), triangles,
                          exact_points, triangulation.n_input)
-
-
-def read_point(p, k):
-    """The point as a pair of exact Python numbers, or InputError naming it."""
-    try:
-        x, y = p
-    except (TypeError, ValueError):
-        raise InputError(f"{p!r} is not a pair (x, y)", where=f"point {k}") from None
-    return read_coordinate(x, p, k), read_coordinate(y, p, k)
-
-
-def read_coordinate(v, p, k):
-    """A coordinate as float, int or Fraction; NaN, infinity and non-reals raise InputError."""
-    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
-        raise InputError(f"{p!r} has a coordinate that is not a real number", where=f"point {k}")
-    if isinstance(v, numbers.Integral):
-        return int(v)
-    if isinstance(v, Fraction):
-        return v
-    v = float(v)
-    if v - v != 0.0:
-        raise InputError(f"{p!r} has a coordinate that is NaN or infinite", where=f"point {k}")
-    return v
 
 
 class SplitMesh:

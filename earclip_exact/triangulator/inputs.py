@@ -79,7 +79,7 @@ def _check_number(value, where):
     if kind is float:
         if math.isfinite(value):
             return value
-        raise InputError(f"coordinate {value!r} is not finite", where)
+        raise InputError(f"coordinate {value!r} is not finite (NaN or infinite)", where)
     if kind is int:
         return float(value) if -_FLOAT_INT <= value <= _FLOAT_INT else value
     if kind is bool or isinstance(value, np.bool_) or not isinstance(value, numbers.Real):
@@ -202,7 +202,7 @@ def read_polygon(polygon):
     >>> read_polygon([[(0, 0), (float("nan"), 0), (1, 1)]])
     Traceback (most recent call last):
     ...
-    earclip_exact.errors.InputError: ring 0, vertex 1: coordinate nan is not finite
+    earclip_exact.errors.InputError: ring 0, vertex 1: coordinate nan is not finite (NaN or infinite)
     """
     polygons = _geojson_polygons(polygon)
     dims = "geojson" if polygons is not None else "plain"
@@ -235,3 +235,16 @@ def read_polygon(polygon):
             xs.extend(part[0])
             ys.extend(part[1])
     return PolygonInput(xs, ys, starts, is_outer)
+
+
+def read_point(p, where):
+    """One (x, y) point read as the rings' vertices are (exact float, int or Fraction), or InputError.
+
+    The one coordinate reader of the triangulating side: ``triangulate(points=...)`` and
+    ``insert_points`` use it, so they accept exactly what the rings accept.
+    """
+    try:
+        x, y = p
+    except (TypeError, ValueError):
+        raise InputError(f"{p!r} is not a pair (x, y)", where) from None
+    return _check_number(x, where), _check_number(y, where)

@@ -71,17 +71,20 @@ class Grid:
 
     Cell numbers come from rounded arithmetic that is monotone in the coordinates, so a box and a
     point (or two boxes) that meet always share a cell. Boxes spanning more than _MAX_CELLS cells
-    are kept apart in ``big``.
+    are kept apart in ``big``. The arithmetic runs on halved coordinates, so that no difference of
+    two finite doubles overflows (halving is monotone too), and the side is at least 2**-20 of the
+    extent, so that cell numbers and their keys stay far inside int64.
     """
 
     def __init__(self, box):
         xmin, xmax, ymin, ymax = box
-        size = np.maximum(xmax - xmin, ymax - ymin)
+        size = np.maximum(xmax / 2 - xmin / 2, ymax / 2 - ymin / 2)
         side = float(np.percentile(size, 50)) if len(size) else 1.0
         if not side > 0:
             side = float(size.max(initial=0.0)) or 1.0
-        self.side = side
-        self.x0, self.y0 = float(xmin.min(initial=0.0)), float(ymin.min(initial=0.0))
+        self.x0, self.y0 = float(xmin.min(initial=0.0)) / 2, float(ymin.min(initial=0.0)) / 2
+        extent = max(float(xmax.max(initial=0.0)) / 2 - self.x0, float(ymax.max(initial=0.0)) / 2 - self.y0)
+        self.side = max(side, extent * 2.0 ** -20)
         self.cx0, cx1 = self.cell(xmin, self.x0), self.cell(xmax, self.x0)
         self.cy0, cy1 = self.cell(ymin, self.y0), self.cell(ymax, self.y0)
         self.cx_max, self.cy_max = int(cx1.max(initial=0)), int(cy1.max(initial=0))
@@ -102,7 +105,7 @@ class Grid:
         self.key, self.owner = key[order], owner[order]
 
     def cell(self, values, origin):
-        return np.floor((values - origin) / self.side).astype(np.int64)
+        return np.floor((values / 2 - origin) / self.side).astype(np.int64)
 
     def boxes_at(self, px, py):
         """(point index, box index) for each small box whose cell holds the point (a superset of containment)."""

@@ -15,6 +15,9 @@ from predicates import PredicateInputError, to_fraction
 from ..errors import InputError
 
 _FLOAT_EXACT_INT = 2 ** 53  # every integer of smaller magnitude is exact in float64
+# The validator's domain: every value whose float64 rounding is finite, in every input form (float
+# arrays hold no other); larger exact values would give infinite candidate boxes.
+_FLOAT_MAX = Fraction(2 ** 1024 - 2 ** 970)  # halfway above the largest double rounds to infinity
 
 
 @dataclass
@@ -77,6 +80,10 @@ def read_coordinates(obj, where):
         raise InputError(f"expected points of shape (n, 2), got shape {raw.shape}", where)
     kind = raw.dtype.kind
     if kind == "f":
+        if raw.dtype.itemsize > 8:  # long double: read every bit, as the triangulator does
+            _check_finite(raw, where)
+            xy = raw.astype(np.float64)
+            return Coordinates(xy) if (xy.astype(raw.dtype) == raw).all() else read_exact(list(raw), where)
         xy = raw.astype(np.float64)
         _check_finite(xy, where)
         if raw.dtype != np.float64 or not isinstance(obj, (list, tuple)):
@@ -129,8 +136,8 @@ def _read_number(value, where, i):
         exact = to_fraction(value)
     except PredicateInputError:
         raise InputError(f"coordinate {value!r} is NaN or infinite", f"{where}, vertex {i}") from None
-    if abs(exact) > 2.0 ** 1000:
-        raise InputError(f"coordinate {value!r} is too large (more than 2**1000)", f"{where}, vertex {i}")
+    if abs(exact) > _FLOAT_MAX:
+        raise InputError(f"coordinate {value!r} is too large (beyond the float64 range)", f"{where}, vertex {i}")
     return exact
 
 
