@@ -1,10 +1,10 @@
-"""Shared helpers for the benchmarks: fixture loading, median timing, peer adapters."""
+"""Shared helpers for the benchmarks: fixture loading, median timing, the peers (through
+``earclip_exact.peers.adapters``, the adapters compare and fuzz use too)."""
 import json
 import statistics
 import time
 from pathlib import Path
 
-import numpy as np
 
 FIXTURES = Path(__file__).resolve().parent.parent / "tests" / "data" / "earcut"
 
@@ -27,34 +27,24 @@ def median_time(fn, repeat=5, budget=2.0):
     return statistics.median(times)
 
 
-def flat_input(rings):
-    """earcut's flat coordinates and hole indices."""
-    flat, holes, count = [], [], 0
-    for k, ring in enumerate(rings):
-        if k:
-            holes.append(count)
-        for x, y in ring:
-            flat.extend((x, y))
-        count += len(ring)
-    return flat, holes
+def peer_runner(name, rings):
+    """A zero-argument callable running peer `name` alone on prepared input, or None if not installed.
+
+    The input conversion of ``earclip_exact.peers.adapters`` happens here, outside the timing.
+    """
+    from earclip_exact.peers import adapters
+    try:
+        call, _ = adapters.PREPARE[name](rings)
+    except ImportError:
+        return None
+    return call
 
 
 def mapbox_runner(rings):
     """A zero-argument callable running mapbox_earcut on rings, or None if not installed."""
-    try:
-        import mapbox_earcut
-    except ImportError:
-        return None
-    verts = np.array([p for r in rings for p in r], dtype=np.float64).reshape(-1, 2)
-    ends = np.cumsum([len(r) for r in rings]).astype(np.uint32)
-    return lambda: mapbox_earcut.triangulate_float64(verts, ends)
+    return peer_runner("mapbox_earcut", rings)
 
 
 def earcut_py_runner(rings):
     """A zero-argument callable running the pure-Python earcut-py port, or None if not installed."""
-    try:
-        from earcut import earcut as earcut_py
-    except ImportError:
-        return None
-    flat, holes = flat_input(rings)
-    return lambda: earcut_py(flat, holes, 2)
+    return peer_runner("earcut_py", rings)

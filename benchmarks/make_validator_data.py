@@ -32,7 +32,7 @@ def to_input_indices(rings, result):
 
 
 def main():
-    from earclip_exact.peers.compare import run_manifold3d, run_mapbox_earcut, run_triangle
+    from earclip_exact.peers.adapters import run
     from earclip_exact import validate
     os.makedirs(OUT, exist_ok=True)
     summary = {}
@@ -42,10 +42,10 @@ def main():
         with open(os.path.join(FIXTURES, name), encoding="utf-8") as handle:
             rings = json.load(handle)
         chosen = None
-        for peer, runner in (("mapbox_earcut", run_mapbox_earcut), ("triangle", run_triangle),
-                             ("manifold3d", run_manifold3d)):
+        for peer in ("mapbox_earcut", "triangle", "manifold3d"):
             try:
-                triangles = to_input_indices(rings, runner(rings))
+                triangles = to_input_indices(rings, run(peer, rings, **(
+                    {"merge_duplicates": True} if peer == "triangle" else {})))
             except Exception:
                 continue
             if triangles is not None and validate(rings, triangles).valid:

@@ -1,6 +1,8 @@
 """Adapters: call one triangulator on rings and return its answer in one form.
 
-Each adapter takes rings (lists of ``(x, y)``) and returns a dict with ``triangles`` (a list of
+The peers' adapters are ``earclip_exact.peers.adapters`` (one set for compare, fuzz and the
+benchmarks); this module adds earclip_exact itself, the self-tests and user targets. Each adapter
+takes rings (lists of ``(x, y)``) and returns a dict with ``triangles`` (a list of
 index triples into ``vertices``) and ``vertices`` (a list of ``[x, y]``, or None when the indices
 refer to the concatenated input vertices, ring by ring). They run inside the worker subprocess
 (``fuzz.worker``), never in the fuzzing process, so a crash takes down only the worker.
@@ -8,113 +10,16 @@ refer to the concatenated input vertices, ring by ring). They run inside the wor
 A user target is any ``"module:function"`` whose function takes rings and returns an (m, 3)
 index array into the concatenated input vertices, a flat list of 3m indices, or such a dict.
 """
+import functools
 import importlib
 
 import numpy as np
-
-from .oracle import oriented_rings
-
-
-def flat_vertices(rings):
-    return np.array([p for ring in rings for p in ring], dtype=np.float64).reshape(-1, 2)
+from earclip_exact.peers import adapters as peers
 
 
 def run_earclip_exact(rings):
     from earclip_exact import triangulate
     return {"triangles": triangulate(rings).triangles.tolist(), "vertices": None}
-
-
-def run_mapbox_earcut(rings):
-    import mapbox_earcut
-    ends = np.cumsum([len(r) for r in rings]).astype(np.uint32)
-    flat = mapbox_earcut.triangulate_float64(flat_vertices(rings), ends)
-    return {"triangles": np.asarray(flat, dtype=np.int64).reshape(-1, 3).tolist(), "vertices": None}
-
-
-def run_earcut_py(rings):
-    import earcut
-    data = flat_vertices(rings).reshape(-1).tolist()
-    holes = np.cumsum([len(r) for r in rings])[:-1].tolist()
-    flat = earcut.earcut(data, holes or None, 2)
-    return {"triangles": np.asarray(flat, dtype=np.int64).reshape(-1, 3).tolist(), "vertices": None}
-
-
-def run_manifold3d(rings):
-    import manifold3d
-    # manifold wants outer rings counter-clockwise and holes clockwise
-    oriented = oriented_rings(rings)
-    flips = [list(map(tuple, a)) != list(map(tuple, b)) for a, b in zip(rings, oriented)]
-    tris = manifold3d.triangulate([np.array(r, dtype=np.float64).reshape(-1, 2) for r in oriented])
-    # map indices of the re-oriented rings back to the input order
-    index, start = [], 0
-    for ring, flipped in zip(rings, flips):
-        n = len(ring)
-        index.extend(start + (n - 1 - k if flipped else k) for k in range(n))
-        start += n
-    index = np.array(index, dtype=np.int64)
-    return {"triangles": index[np.asarray(tris, dtype=np.int64).reshape(-1, 3)].tolist(), "vertices": None}
-
-
-def run_shapely(rings):
-    import shapely
-    polygon = shapely.Polygon(rings[0], rings[1:])
-    result = shapely.constrained_delaunay_triangles(polygon)
-    # shapely's triangles are clockwise: turn each counter-clockwise, deciding exactly
-    triples = [counter_clockwise(list(t.exterior.coords)[:3]) for t in getattr(result, "geoms", [])]
-    return {"triangles": triples, "vertices": None, "coordinates": True}
-
-
-def counter_clockwise(corners):
-    """Return three corners in counter-clockwise order (as given when their area is zero)."""
-    from fractions import Fraction
-    a, b, c = [(Fraction(x), Fraction(y)) for x, y in corners]
-    return corners[::-1] if cross(a, b, c) < 0 else corners
-
-
-def hole_points(ring):
-    """Return float points strictly inside a ring, one per triangle of it, proved exactly.
-
-    Triangulates the ring alone with earclip_exact and takes the rounded centroid of each of its
-    triangles that is still strictly inside that triangle (checked with Fractions). One point per
-    triangle, not per ring, so that every lobe of a ring that touches itself gets a seed.
-    """
-    from fractions import Fraction
-
-    from earclip_exact import triangulate
-    try:
-        t = triangulate([ring])
-    except Exception:
-        return []
-    pts = [(Fraction(x), Fraction(y)) for x, y in t.points]
-    seeds = []
-    for a, b, c in t.triangles.tolist():
-        cx = float((pts[a][0] + pts[b][0] + pts[c][0]) / 3)
-        cy = float((pts[a][1] + pts[b][1] + pts[c][1]) / 3)
-        q = (Fraction(cx), Fraction(cy))
-        if all(cross(pts[u], pts[v], q) > 0 for u, v in ((a, b), (b, c), (c, a))):
-            seeds.append([cx, cy])
-    return seeds
-
-
-def cross(a, b, c):
-    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-
-
-def run_triangle(rings):
-    import triangle
-    vertices = flat_vertices(rings)
-    segments, start = [], 0
-    for ring in rings:
-        n = len(ring)
-        segments.extend([start + k, start + (k + 1) % n] for k in range(n))
-        start += n
-    data = {"vertices": vertices, "segments": np.array(segments, dtype=np.int32).reshape(-1, 2)}
-    holes = [p for ring in rings[1:] for p in hole_points(ring)]
-    if holes:
-        data["holes"] = np.array(holes, dtype=np.float64)
-    out = triangle.triangulate(data, "p")
-    tris = out.get("triangles", np.zeros((0, 3), dtype=np.int64))
-    return {"triangles": np.asarray(tris).tolist(), "vertices": np.asarray(out["vertices"]).tolist()}
 
 
 def run_selftest_hang(rings):
@@ -144,18 +49,13 @@ def run_selftest_wrong(rings):
 
 BUILTIN = {
     "earclip_exact": run_earclip_exact,
-    "mapbox_earcut": run_mapbox_earcut,
-    "earcut_py": run_earcut_py,
-    "triangle": run_triangle,
-    "shapely": run_shapely,
-    "manifold3d": run_manifold3d,
+    **{name: functools.partial(peers.run, name) for name in peers.PREPARE},  # the peers, raw input
     "selftest_hang": run_selftest_hang,
     "selftest_crash": run_selftest_crash,
     "selftest_memory": run_selftest_memory,
     "selftest_wrong": run_selftest_wrong,
 }
-PEER_MODULES = {"mapbox_earcut": "mapbox_earcut", "earcut_py": "earcut", "triangle": "triangle",
-                "shapely": "shapely", "manifold3d": "manifold3d", "earclip_exact": "earclip_exact"}
+PEER_MODULES = {**peers.MODULES, "earclip_exact": "earclip_exact"}
 
 
 def resolve(name):

@@ -1,10 +1,12 @@
 """The peer comparison: judging results, the table, and (when installed) real peers in workers."""
+import importlib.util
 import io
 import json
 
 import pytest
 
-from earclip_exact.peers.compare import compare, counter_clockwise, judge, print_table, run_peer
+from earclip_exact.peers.adapters import counter_clockwise
+from earclip_exact.peers.compare import compare, judge, print_table, run_peer
 
 SQUARE = [[[0, 0], [2, 0], [2, 2], [0, 2]]]
 
@@ -48,3 +50,30 @@ def test_a_crashing_worker_is_recorded(tmp_path):
     results = run_peer("mapbox_earcut", [str(bad), str(good)], timeout=60)
     assert results[str(bad)]["status"] == "crash"
     assert results[str(good)]["status"] == "ok"
+
+
+def test_triangle_hole_seeds_in_a_sliver_hole_are_proved_inside():
+    # compare seeded Triangle's holes with shapely's unchecked float point_on_surface; the
+    # adapters now take only seeds proved strictly inside a triangle of the hole (exactly)
+    from fractions import Fraction
+
+    from earclip_exact.peers.adapters import hole_points
+    from oracle import winding_number
+    eps = 2.0 ** -45
+    sliver = [(0.0, 0.0), (1.0, eps), (1.0, 2 * eps), (0.5, 1.5 * eps)]
+    seeds = hole_points(sliver)
+    assert seeds
+    for seed in seeds:
+        assert winding_number(seed, [sliver]) == 1
+        assert all(Fraction(v) == v for v in seed)  # floats, as Triangle takes them
+
+
+@pytest.mark.skipif(importlib.util.find_spec("triangle") is None, reason="Triangle is not installed")
+def test_comparison_certifies_triangle_on_a_square_with_a_sliver_hole():
+    from earclip_exact import validate
+    from earclip_exact.peers.compare import run_adapter
+    eps = 2.0 ** -45
+    rings = [[(-1.0, -1.0), (2.0, -1.0), (2.0, 2.0), (-1.0, 2.0)],
+             [(0.0, 0.0), (0.5, 1.5 * eps), (1.0, 2 * eps), (1.0, eps)]]
+    answer = run_adapter("triangle", rings)
+    assert validate(rings, answer["triangles"], answer["vertices"]).valid

@@ -16,110 +16,33 @@ import sys
 import threading
 import time
 
+from . import adapters
+
 PEERS = ("mapbox_earcut", "earcut-py", "triangle", "shapely", "manifold3d")
 TIMEOUT = 60.0  # seconds per peer call
 
 
 # ---- the worker side: runs in a separate process, prints one JSON line per fixture -------------
 
-def run_mapbox_earcut(rings):
-    import numpy as np
-    import mapbox_earcut
-    vertices = np.array([p for ring in rings for p in ring], dtype=np.float64).reshape(-1, 2)
-    ends = np.cumsum([len(ring) for ring in rings]).astype(np.uint32)
-    return {"triangles": mapbox_earcut.triangulate_float64(vertices, ends).reshape(-1, 3).tolist()}
+ADAPTERS = {"mapbox_earcut": "mapbox_earcut", "earcut-py": "earcut_py", "triangle": "triangle",
+            "shapely": "shapely", "manifold3d": "manifold3d"}  # display name -> ``adapters`` name
+MODULES = {peer: adapters.MODULES[name] for peer, name in ADAPTERS.items()}
 
 
-def run_earcut_py(rings):
-    import earcut
-    flat, holes = [], []
-    for k, ring in enumerate(rings):
-        if k:
-            holes.append(len(flat) // 2)
-        for x, y in ring:
-            flat.extend((x, y))
-    return {"triangles": earcut.earcut(flat, holes or None, 2)}
-
-
-def run_triangle(rings):
-    """Triangle's constrained Delaunay triangulation of the PSLG ('p' only: no quality Steiner points).
-
-    Triangle wants a clean PSLG: vertices equal in both coordinates are merged and zero-length or
-    repeated segments dropped here (it crashes on some otherwise). It needs one point inside each
-    hole; shapely's point_on_surface of the hole ring gives it. Triangle may add vertices where
-    segments cross; those come back as Steiner points.
-    """
-    import numpy as np
-    import triangle
-    index, segments, holes = {}, set(), []
-    for k, ring in enumerate(rings):
-        ids = [index.setdefault((float(x), float(y)), len(index)) for x, y in ring]
-        for a, b in zip(ids, ids[1:] + ids[:1]):
-            if a != b:
-                segments.add((min(a, b), max(a, b)))
-        if k and len(ring) >= 3:
-            seed = hole_seed(ring)
-            if seed is not None:
-                holes.append(seed)
-    if len(index) < 3 or not segments:
-        return {"triangles": []}
-    pslg = {"vertices": np.array(list(index), dtype=np.float64),
-            "segments": np.array(sorted(segments), dtype=np.int32)}
-    if holes:
-        pslg["holes"] = np.array(holes, dtype=np.float64)
-    out = triangle.triangulate(pslg, "p")
-    return {"vertices": out["vertices"].tolist(), "triangles": out.get("triangles", np.zeros((0, 3))).tolist()}
-
-
-def hole_seed(ring):
-    import shapely
-    try:
-        point = shapely.Polygon(ring).point_on_surface()
-    except Exception:  # an invalid hole: leave it unmarked
-        return None
-    return None if point.is_empty else [point.x, point.y]
-
-
-def run_shapely(rings):
-    import shapely
-    polygon = shapely.Polygon(rings[0], rings[1:])
-    result = shapely.constrained_delaunay_triangles(polygon)
-    triangles = [list(tri.exterior.coords)[:3] for tri in getattr(result, "geoms", [])]
-    return {"triangles": triangles if triangles else [], "clockwise_convention": True}
-
-
-def run_manifold3d(rings):
-    """manifold3d.triangulate on the rings without their closing points; indices mapped back."""
-    import numpy as np
-    import manifold3d
-    polys, rows = [], []
-    start = 0
-    for ring in rings:
-        closed = len(ring) > 1 and ring[0] == ring[-1]
-        body = ring[:-1] if closed else ring
-        polys.append(np.array(body, dtype=np.float64).reshape(-1, 2))
-        rows.extend(range(start, start + len(body)))
-        start += len(ring)
-    tri = np.asarray(manifold3d.triangulate(polys)).reshape(-1, 3)
-    rows = np.array(rows, dtype=np.int64)
-    return {"triangles": rows[tri].tolist() if len(tri) else []}
-
-
-RUNNERS = {"mapbox_earcut": run_mapbox_earcut, "earcut-py": run_earcut_py, "triangle": run_triangle,
-           "shapely": run_shapely, "manifold3d": run_manifold3d}
-MODULES = {"mapbox_earcut": "mapbox_earcut", "earcut-py": "earcut", "triangle": "triangle",
-           "shapely": "shapely", "manifold3d": "manifold3d"}
+def run_adapter(peer, rings):
+    """One peer's answer, as a user would call it (Triangle gets a clean PSLG: see ``adapters``)."""
+    options = {"merge_duplicates": True} if peer == "triangle" else {}
+    return adapters.run(ADAPTERS[peer], rings, **options)
 
 
 def worker(peer, paths):
     """Run one peer on each file and print one JSON line per file (the worker process's job)."""
-    runner = RUNNERS[peer]
     for path in paths:
         with open(path, encoding="utf-8") as handle:
             rings = json.load(handle)
         started = time.perf_counter()
         try:
-            result = runner(rings)
+            result = run_adapter(peer, rings)
             result["status"] = "ok"
         except Exception as exc:  # the peer refused or failed: record it
             result = {"status": "error", "message": f"{type(exc).__name__}: {exc}"[:300]}
@@ -185,20 +108,11 @@ def judge(rings, result):
     from ..validator.validation import validate
     if result["status"] != "ok":
         return result["status"], None, result.get("message", "")
-    triangles = result["triangles"]
-    if result.get("clockwise_convention"):
-        triangles = [counter_clockwise(tri) for tri in triangles]
     try:
-        report = validate(rings, triangles, result.get("vertices"))
+        report = validate(rings, result["triangles"], result.get("vertices"))
     except EarclipError as exc:
         return "unreadable", None, str(exc)
     return "ok", report, ""
-
-
-def counter_clockwise(tri):
-    """The coordinate triple in counter-clockwise order (exact orient2d); a peer's orientation convention."""
-    from predicates import orient2d
-    return tri[::-1] if orient2d(*tri) < 0 else tri
 
 
 def compare(folder, peers=None, timeout=TIMEOUT, verbose=False, out=sys.stdout):
