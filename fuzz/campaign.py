@@ -104,82 +104,118 @@ def run_campaign(target_name, families=None, seconds=60.0, seed=0, out_dir=None,
     progress : file or None
         Where the progress line goes (standard error by default).
     """
-    from hypothesis import HealthCheck, Phase, Verbosity, given, settings
-    from hypothesis import seed as hypothesis_seed
     from hypothesis.errors import Flaky
 
-    from .strategies import cases, check_families
+    from .strategies import check_families
     families = check_families(families)
     out_dir = out_dir or os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus",
                                       target_name.replace(":", "_"))
     tally = Tally()
     deadline = time.monotonic() + seconds
-    last_print = [0.0]
-
-    live = progress is not None and progress.isatty()
-
-    def show(force=False):
-        now = time.monotonic()
-        if progress is not None and (force or now - last_print[0] > (0.5 if live else 10)):
-            last_print[0] = now
-            line = tally.line(target_name, deadline - now)
-            progress.write("\r" + line + " " * 4 if live else line + "\n")
-            progress.flush()
-
+    show = Progress(progress, tally, target_name, deadline)
     with Target(target_name, timeout=timeout, memory_mb=memory_mb) as target:
         round_number = 0
         while time.monotonic() < deadline:
-            state = {"kind": None, "since": None, "failing": {}}
-
-            @settings(max_examples=ROUND_EXAMPLES, deadline=None, database=None,
-                      suppress_health_check=list(HealthCheck), report_multiple_bugs=False,
-                      phases=(Phase.generate, Phase.shrink), verbosity=Verbosity.quiet)
-            @hypothesis_seed(seed * 100003 + round_number)
-            @given(cases(families))
-            def one_round(case):
-                family, rings = case
-                key = json.dumps(rings_to_json(rings))
-                shrinking = state["kind"] is not None
-                if shrinking and time.monotonic() - state["since"] > shrink_seconds:
-                    if key in state["failing"]:  # keep the smallest failure reproducible
-                        raise Finding(family, rings, *state["failing"][key])
-                    return
-                if not shrinking and time.monotonic() >= deadline:
-                    return
-                outcome = target.run(rings)
-                kinds = judge(rings, outcome, family)
-                if not shrinking:
-                    tally.add(kinds, family)
-                show()
-                if not kinds:
-                    return
-                kind = primary_kind(kinds)
-                if shrinking and kind != state["kind"]:
-                    return
-                if not shrinking and tally.saved_by_kind.get(kind, 0) >= per_kind:
-                    return
-                if not shrinking:
-                    state["kind"], state["since"] = kind, time.monotonic()
-                state["failing"][key] = (kinds, outcome.error)
-                raise Finding(family, rings, kinds, outcome.error)
-
+            search = Search(target, tally, show, deadline, per_kind, shrink_seconds)
             try:
-                one_round()
+                search.run_round(families, seed * 100003 + round_number)
             except Flaky:  # a target that answers differently on the same input: go on
                 tally.flaky += 1
             except Finding as found:
-                kind = primary_kind(found.kinds)
-                rings, kinds, message = reduce_case(target, found.family, found.rings, found.kinds,
-                                                    found.message, time.monotonic() + shrink_seconds)
-                path = save_case(out_dir, target_name, found.family, rings, kinds, seed, message)
-                if path not in tally.saved:  # the same shrunk case can be found twice
-                    tally.saved.append(path)
-                tally.saved_by_kind[kind] = tally.saved_by_kind.get(kind, 0) + 1
+                keep_finding(target, found, out_dir, target_name, seed, shrink_seconds, tally)
             round_number += 1
-    show(force=True)
-    if live:
-        progress.write("\n")
+    show.finish()
     return tally
+
+
+class Progress:
+    """The progress line of a campaign: rewritten in place on a terminal, every 10 s otherwise."""
+
+    def __init__(self, out, tally, target_name, deadline):
+        self.out, self.tally, self.target_name, self.deadline = out, tally, target_name, deadline
+        self.live = out is not None and out.isatty()
+        self.last = 0.0
+
+    def __call__(self, force=False):
+        now = time.monotonic()
+        if self.out is None or not (force or now - self.last > (0.5 if self.live else 10)):
+            return
+        self.last = now
+        line = self.tally.line(self.target_name, self.deadline - now)
+        self.out.write("\r" + line + " " * 4 if self.live else line + "\n")
+        self.out.flush()
+
+    def finish(self):
+        self(force=True)
+        if self.live:
+            self.out.write("\n")
+
+
+class Search:
+    """One hypothesis round: run and judge each case; raise ``Finding`` on a new failure, then
+    accept only shrinks that keep its primary kind, until ``shrink_seconds`` have passed."""
+
+    def __init__(self, target, tally, show, deadline, per_kind, shrink_seconds):
+        self.target, self.tally, self.show = target, tally, show
+        self.deadline, self.per_kind, self.shrink_seconds = deadline, per_kind, shrink_seconds
+        self.kind = None  # the primary kind being shrunk, once a failure is found
+        self.since = None
+        self.failing = {}  # rings as JSON -> (kinds, message) of every failing case seen
+
+    def run_round(self, families, seed):
+        from hypothesis import HealthCheck, Phase, Verbosity, given, settings
+        from hypothesis import seed as hypothesis_seed
+
+        from .strategies import cases
+
+        @settings(max_examples=ROUND_EXAMPLES, deadline=None, database=None,
+                  suppress_health_check=list(HealthCheck), report_multiple_bugs=False,
+                  phases=(Phase.generate, Phase.shrink), verbosity=Verbosity.quiet)
+        @hypothesis_seed(seed)
+        @given(cases(families))
+        def one_round(case):
+            self.examine(*case)
+
+        one_round()
+
+    def examine(self, family, rings):
+        key = json.dumps(rings_to_json(rings))
+        shrinking = self.kind is not None
+        if shrinking and time.monotonic() - self.since > self.shrink_seconds:
+            if key in self.failing:  # keep the smallest failure reproducible
+                raise Finding(family, rings, *self.failing[key])
+            return
+        if not shrinking and time.monotonic() >= self.deadline:
+            return
+        outcome = self.target.run(rings)
+        kinds = judge(rings, outcome, family)
+        if not shrinking:
+            self.tally.add(kinds, family)
+        self.show()
+        if not kinds or not self.worth_keeping(primary_kind(kinds), shrinking):
+            return
+        self.failing[key] = (kinds, outcome.error)
+        raise Finding(family, rings, kinds, outcome.error)
+
+    def worth_keeping(self, kind, shrinking):
+        """A shrink must keep the primary kind; a new failure needs room under ``per_kind``."""
+        if shrinking:
+            return kind == self.kind
+        if self.tally.saved_by_kind.get(kind, 0) >= self.per_kind:
+            return False
+        self.kind, self.since = kind, time.monotonic()
+        return True
+
+
+def keep_finding(target, found, out_dir, target_name, seed, shrink_seconds, tally):
+    """Reduce a shrunk finding greedily, save it to the corpus and count it."""
+    kind = primary_kind(found.kinds)
+    rings, kinds, message = reduce_case(target, found.family, found.rings, found.kinds,
+                                        found.message, time.monotonic() + shrink_seconds)
+    path = save_case(out_dir, target_name, found.family, rings, kinds, seed, message)
+    if path not in tally.saved:  # the same shrunk case can be found twice
+        tally.saved.append(path)
+    tally.saved_by_kind[kind] = tally.saved_by_kind.get(kind, 0) + 1
 
 
 def region_area2(rings):
