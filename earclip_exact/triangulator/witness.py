@@ -59,29 +59,9 @@ def find_witness(bases, edges, points):
     boxes = EdgeBoxes(edges, points)
     for base in bases:
         base = (Fraction(base[0]), Fraction(base[1]))
-        directions = []
-        through = set()
-        for k in boxes.query(base[0], base[1], base[0], base[1]):
-            a, b = edges[k]
-            pa, pb = points[a], points[b]
-            if _ray_through_base(base, pa, pb):
-                through.add(k)
-                for q in (pa, pb):
-                    if q != base:
-                        directions.append((Fraction(q[0]) - base[0], Fraction(q[1]) - base[1]))
+        through, directions = _edges_through(base, edges, points, boxes)
         for d in _sector_probes(directions):
-            end = (base[0] + d[0], base[1] + d[1])
-            nearest = Fraction(1)
-            for k in boxes.query(min(base[0], end[0]), min(base[1], end[1]),
-                                 max(base[0], end[0]), max(base[1], end[1])):
-                if k in through:
-                    continue
-                a, b = edges[k]
-                hit = _ray_hit(base, d, points[a], points[b])
-                if hit is not None and hit < nearest:
-                    nearest = hit
-            t = nearest / 2
-            p = (base[0] + t * d[0], base[1] + t * d[1])
+            p = _probe_point(base, d, through, edges, points, boxes)
             w = _winding_by_boxes(p, edges, points, boxes)
             if w not in (0, 1):
                 return p, w
@@ -139,6 +119,32 @@ def _winding_by_boxes(p, edges, points, boxes):
             if orient2d(points[a], points[b], p) > 0:
                 w += 1
     return w
+
+
+def _edges_through(base, edges, points, boxes):
+    """The edges whose closed segment holds base, and the directions from base to their ends."""
+    through, directions = set(), []
+    for k in boxes.query(base[0], base[1], base[0], base[1]):
+        a, b = edges[k]
+        pa, pb = points[a], points[b]
+        if _ray_through_base(base, pa, pb):
+            through.add(k)
+            directions.extend((Fraction(q[0]) - base[0], Fraction(q[1]) - base[1]) for q in (pa, pb) if q != base)
+    return through, directions
+
+
+def _probe_point(base, d, through, edges, points, boxes):
+    """The point half way from base, along d (at most to base + d), to the nearest other edge."""
+    end = (base[0] + d[0], base[1] + d[1])
+    nearest = Fraction(1)
+    for k in set(boxes.query(min(base[0], end[0]), min(base[1], end[1]),
+                             max(base[0], end[0]), max(base[1], end[1]))) - through:
+        a, b = edges[k]
+        hit = _ray_hit(base, d, points[a], points[b])
+        if hit is not None and hit < nearest:
+            nearest = hit
+    t = nearest / 2
+    return (base[0] + t * d[0], base[1] + t * d[1])
 
 
 def _ray_through_base(base, a, b):

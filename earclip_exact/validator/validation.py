@@ -318,6 +318,18 @@ def validate(rings, triangles, vertices=None, *, allow_steiner=True, fill_rule=N
     return Validation(problem, allow_steiner, fill_rule).run()
 
 
+@dataclass
+class Chain:
+    """The 1-chain of triangle edges minus the boundary: the triangle edges (u, v) by corner, which
+    survived cancellation by id, the pieces left per supporting line, and the exact area deviation."""
+
+    tri_u: np.ndarray
+    tri_v: np.ndarray
+    survived: np.ndarray
+    pieces: list
+    deviation: Fraction
+
+
 class Validation:
     """One run of the validator; all state lives here, for the length of the call."""
 
@@ -328,43 +340,73 @@ class Validation:
         self.defects = []
 
     def run(self):
-        if self.fill_rule is None:
-            p = self.problem
-            # a ring of zero signed area has no orientation: it is taken as given (a degenerate
-            # one cancels on its own; a figure eight with lobes of equal area does not)
-            orientations = [1 if sign == 0 else sign * (1 if k == 0 else -1)
-                            for k, sign in enumerate(ring_orientations(p, p.rings))]
-            self.boundary = oriented_boundary_edges(p.rings, orientations)
-        else:
-            self.boundary = self.filled_region_boundary()
-        p = self.problem
-        tri = p.triangles
-        signs = orient_rows(p, tri[:, 0], tri[:, 1], tri[:, 2])
-        self.report_bad_orientations(signs)
+        """The stages, in order; each is a method below."""
+        self.boundary = self.region_boundary()
+        signs = self.orient_triangles()
         steiner = self.find_steiner_points()
-        tri_u, tri_v = triangle_edges(tri)
+        chain = self.reduce_chain()
+        overlapping = self.find_overlaps(signs, chain)
+        winding = self.diagnose_if_invalid(signs, chain, overlapping)
+        return self.conclude(steiner, chain, winding)
+
+    def region_boundary(self):
+        """Directed edges (u, v) of the region's boundary: the rings oriented, or the filled region's."""
+        if self.fill_rule is not None:
+            return self.filled_region_boundary()
+        p = self.problem
+        # a ring of zero signed area has no orientation: it is taken as given (a degenerate
+        # one cancels on its own; a figure eight with lobes of equal area does not)
+        orientations = [1 if sign == 0 else sign * (1 if k == 0 else -1)
+                        for k, sign in enumerate(ring_orientations(p, p.rings))]
+        return oriented_boundary_edges(p.rings, orientations)
+
+    def orient_triangles(self):
+        """orient2d of every triangle; clockwise and zero-area ones become defects."""
+        tri = self.problem.triangles
+        signs = orient_rows(self.problem, tri[:, 0], tri[:, 1], tri[:, 2])
+        self.report_bad_orientations(signs)
+        return signs
+
+    def reduce_chain(self):
+        """The 1-chain of triangle edges minus the boundary, cancelled by id and then per line."""
+        p = self.problem
+        tri_u, tri_v = triangle_edges(p.triangles)
         residual, survived = cancel_by_id(tri_u, tri_v, *self.boundary)
         pieces, _ = reduce_on_lines(residual, p.exact_point)
-        deviation = area_of_residual(residual, p.exact_point)
-        ccw_tri = np.where((signs < 0)[:, None], tri[:, ::-1], tri)
+        return Chain(tri_u, tri_v, survived, pieces, area_of_residual(residual, p.exact_point))
+
+    def find_overlaps(self, signs, chain):
+        """(k, 2) triangle index pairs whose interiors meet, each also a defect.
+
+        Nothing to search when the chain vanishes, every triangle is counter-clockwise and the
+        linear proof shows w <= 1: then coverage = w, which is 0 or 1.
+        """
+        p = self.problem
+        tri = p.triangles
+        if not chain.pieces and (signs > 0).all() and prove_well_formed(p, tri, self.boundary):
+            return np.zeros((0, 2), dtype=np.int64)
         nondegenerate = np.flatnonzero(signs != 0)
-        if not pieces and (signs > 0).all() and prove_well_formed(p, tri, self.boundary):
-            overlaps = np.zeros((0, 2), dtype=np.int64)  # coverage = w, and w is 0 or 1
-        else:
-            overlaps = overlapping_pairs(p, ccw_tri[nondegenerate])
-        for i, j in nondegenerate[overlaps].tolist():
+        ccw_tri = np.where((signs < 0)[:, None], tri[:, ::-1], tri)
+        overlapping = nondegenerate[overlapping_pairs(p, ccw_tri[nondegenerate])].reshape(-1, 2)
+        for i, j in overlapping.tolist():
             self.defects.append(OverlapDefect(DefectKind.OVERLAP, (min(i, j), max(i, j))))
-        winding = []
-        if pieces or self.defects:
-            suspects = np.unique(np.concatenate([np.flatnonzero(signs <= 0),
-                                                 nondegenerate[overlaps.reshape(-1)]]))
-            winding = self.diagnose(tri, signs, pieces, survived, suspects)
-        t_junctions = self.find_t_junctions(tri_u, tri_v, survived)
+        return overlapping
+
+    def diagnose_if_invalid(self, signs, chain, overlapping):
+        """The winding defects, after classifying every defect (nothing to do for a valid result)."""
+        if not chain.pieces and not self.defects:
+            return []
+        suspects = np.unique(np.concatenate([np.flatnonzero(signs <= 0), overlapping.reshape(-1)]))
+        return self.diagnose(self.problem.triangles, signs, chain.pieces, chain.survived, suspects)
+
+    def conclude(self, steiner, chain, winding):
+        """The report: the verdicts, then conformity (T-junctions, boundary corners missing)."""
+        t_junctions = self.find_t_junctions(chain.tri_u, chain.tri_v, chain.survived)
         missing = self.missing_boundary_corners()
         valid = not self.defects
         conforming = valid and not t_junctions and not missing
-        return ValidationReport(valid, conforming, self.defects, steiner, t_junctions, deviation, winding,
-                                missing, len(tri))
+        return ValidationReport(valid, conforming, self.defects, steiner, t_junctions, chain.deviation,
+                                winding, missing, len(self.problem.triangles))
 
     def filled_region_boundary(self):
         """Directed edges (u, v) of the boundary of {rule(w)}, w from the rings as given.
