@@ -10,7 +10,7 @@ from earclip_exact import check_rounded
 from earclip_exact.result import Triangulation
 from earclip_exact import validate
 
-from test_fillrule_oracle import (RULES, exact_coords, region_area, ring_edges, tiling_defect,
+from oracle_fillrule import (RULES, exact_coords, region_area, ring_edges, tiling_defect,
                                   winding)
 
 import numpy as np

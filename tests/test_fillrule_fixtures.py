@@ -19,7 +19,7 @@ import pytest
 from earclip_exact.api import triangulate
 from earclip_exact import validate
 
-from test_fillrule_oracle import (RULES, cross, exact_coords, ring_edges, rule_holds,
+from oracle_fillrule import (RULES, cross, exact_coords, ring_edges, rule_holds,
                                   tiling_defect, winding)
 
 DATA = Path(__file__).parent / "data" / "earcut"

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 from earclip_exact.api import triangulate
 from earclip_exact import validate
 
-from test_fillrule_oracle import RULES, cross, exact_coords, ring_edges, rule_holds, tiling_defect, winding
+from oracle_fillrule import RULES, cross, exact_coords, ring_edges, rule_holds, tiling_defect, winding
 
 coordinate = st.integers(0, 6)
 ring = st.lists(st.tuples(coordinate, coordinate), min_size=3, max_size=7)

@@ -36,8 +36,24 @@ def check_triangulation_or_rejection(rings):
     return "triangulated"
 
 
-def test_the_corpus_directory_exists():
-    assert CORPUS.is_dir()
+SHIPPED = [Path(p) for folder in sorted(CORPUS.parent.iterdir()) if folder.is_dir()
+           for p in corpus_files(str(folder))]
+
+
+def test_the_shipped_corpus_holds_our_regression_cases():
+    assert CORPUS.is_dir() and len(CASES) >= 4  # the four earclip_exact cases found so far
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=[f"{p.parent.name}/{p.stem}" for p in SHIPPED])
+def test_every_shipped_case_is_rings_with_a_description_that_matches(path):
+    rings = json.loads(path.read_text(encoding="utf-8"))
+    assert rings and all(len(ring) >= 1 and all(len(p) == 2 for p in ring) for ring in rings)
+    meta = json.loads(path.with_name(path.stem + ".meta.json").read_text(encoding="utf-8"))
+    assert meta["target"].replace(":", "_") == path.parent.name
+    assert meta["primary"] in meta["kinds"]
+    assert path.stem.startswith(meta["primary"].replace(":", "_"))
+    assert (meta["rings"], meta["vertices"]) == (len(rings), sum(len(ring) for ring in rings))
+    assert meta["reproduce"].startswith("python -m fuzz replay ") and path.name in meta["reproduce"]
 
 
 @pytest.mark.parametrize("path", CASES, ids=[Path(p).stem for p in CASES])

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from predicates import PredicateInputError, incircle_batch, orient2d_batch
-from test_predicates_oracle import incircle_oracle, orient2d_oracle
+from oracle_predicates import incircle_oracle, orient2d_oracle
 
 A = [[0.0, 0.0], [0.5, 0.5], [1.0, 1.0]]
 B = [[1.0, 0.0], [12.0, 12.0], [2.0, 2.0]]

@@ -12,7 +12,7 @@ import pytest
 
 from predicates import (PredicateInputError, Sign, ccwerrboundA, incircle, incircle_batch, orient2d,
                         orient2d_batch)
-from test_predicates_oracle import incircle_oracle, orient2d_oracle
+from oracle_predicates import incircle_oracle, orient2d_oracle
 
 DATA = Path(__file__).parent / "data" / "predicates"
 

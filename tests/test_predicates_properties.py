@@ -13,7 +13,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from predicates import incircle, incircle_batch, orient2d, orient2d_batch
-from test_predicates_oracle import incircle_oracle, orient2d_oracle
+from oracle_predicates import incircle_oracle, orient2d_oracle
 
 SETTINGS = settings(max_examples=300, deadline=None)
 

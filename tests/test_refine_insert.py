@@ -19,7 +19,7 @@ from earclip_exact.errors import InputError
 from earclip_exact.mesh.refinement import insert_points
 from earclip_exact import validate
 from oracle import TRANSFORMS, transform_rings
-from test_refine import (INVERSE, count_ties, exact, grid_boundary_ring, half_edges, incircle_exact,
+from oracle_refine import (INVERSE, count_ties, exact, grid_boundary_ring, half_edges, incircle_exact,
                          interior_quads, symmetries, triangle_cdt, triangle_set)
 
 DATA = Path(__file__).parent / "data" / "earcut"

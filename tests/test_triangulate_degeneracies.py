@@ -9,8 +9,8 @@ import pytest
 from earclip_exact import triangulate
 from earclip_exact.errors import InputError, InvalidPolygonError
 from earclip_exact import validate
-from oracle import region_area2, triangles_area2, winding_number
-from test_triangulate_properties import check
+from oracle import region_area2, signed_area2, triangles_area2, winding_number
+from contract import check
 
 
 @pytest.fixture(autouse=True, params=["earclip", "monotone"])
@@ -154,10 +154,16 @@ def test_overlapping_holes_are_rejected():
     assert caught.value.winding == -1
 
 
-def test_multipolygon_geojson():
-    geo = {"type": "MultiPolygon", "coordinates": [[SQUARE], [[(5, 0), (6, 0), (6, 1)]]]}
+def test_multipolygon_of_a_square_and_a_holed_square_tiles_both():
+    holed = [[(5, 0), (9, 0), (9, 4), (5, 4)], [(6, 1), (6, 3), (8, 3), (8, 1)]]  # outer ccw, hole cw
+    geo = {"type": "MultiPolygon", "coordinates": [[SQUARE], holed]}
     result = triangulate(geo)
-    assert len(result.triangles) == 3
+    rings = [SQUARE] + holed
+    # the region of the polygons is their union: w != 0 of the rings, outers ccw and the hole cw
+    report = validate(rings, result.triangles, fill_rule="nonzero")
+    assert report.valid and report.conforming, report.counts()
+    assert triangles_area2(result.points, result.triangles.tolist()) == (
+        abs(signed_area2(SQUARE)) + abs(signed_area2(holed[0])) - abs(signed_area2(holed[1])))
 
 
 def test_shapely_polygon():
@@ -240,6 +246,7 @@ def test_huge_and_thin_inputs_raise_typed_errors():
     result = triangulate({"type": "MultiPolygon", "coordinates": [
         [[(0, 0), (4, 0), (4, 4), (0, 4)]], [[(big, big), (2 * big, big), (2 * big, 2 * big)]]]})
     assert len(result.triangles) == 3
+    assert triangles_area2(result.points, result.triangles.tolist()) == 2 * 16 + big * big  # exact areas
 
 
 def test_pinwheel_crossing_with_an_ill_formed_crossing_elsewhere_is_rejected():

@@ -9,29 +9,10 @@ from fractions import Fraction
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from earclip_exact import triangulate
-from earclip_exact.errors import InvalidPolygonError
-from earclip_exact import validate
-from oracle import on_some_edge, region_area2, transform_rings, triangles_area2, winding_number, TRANSFORMS
+from contract import check
+from oracle import transform_rings, triangles_area2, TRANSFORMS
 
 SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-
-
-def check(rings):
-    """The whole contract on one input: valid, conforming, exact area; or a true witness."""
-    try:
-        result = triangulate(rings)
-    except InvalidPolygonError as error:
-        assert not on_some_edge(error.witness, rings)
-        assert winding_number(error.witness, rings) == error.winding
-        assert error.winding not in (0, 1)
-        return None
-    report = validate(rings, result.triangles)
-    assert report.valid, report.defects[:3]
-    assert not report.steiner_points
-    assert report.conforming, (report.t_junctions[:3], report.boundary_corners_missing[:3])
-    assert triangles_area2(result.points, result.triangles.tolist()) == region_area2(rings)
-    return result
 
 
 def square_ring(k, collinear):
@@ -48,16 +29,14 @@ def cell_polygons(draw):
     other and the outer ring at vertices and along edges. The region is the kept cells."""
     k = draw(st.integers(1, 5))
     kept = draw(st.lists(st.booleans(), min_size=k * k, max_size=k * k))
-    collinear = draw(st.booleans())
-    rings = [square_ring(k, collinear)]
-    for i in range(k):
-        for j in range(k):
-            if not kept[i * k + j]:
-                hole = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
-                if draw(st.booleans()):
-                    hole = hole[::-1]
-                shift = draw(st.integers(0, 3))
-                rings.append(hole[shift:] + hole[:shift])
+    turns = draw(st.lists(st.tuples(st.booleans(), st.integers(0, 3)), min_size=k * k, max_size=k * k))
+    rings = [square_ring(k, draw(st.booleans()))]
+    for cell, ((reverse, shift), keep) in enumerate(zip(turns, kept)):
+        if not keep:
+            i, j = divmod(cell, k)
+            hole = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
+            hole = hole[::-1] if reverse else hole
+            rings.append(hole[shift:] + hole[:shift])
     return rings, sum(kept)
 
 
@@ -82,53 +61,70 @@ def star_polygons(draw):
     return pts
 
 
-@st.composite
-def nudged(draw, rings):
-    """Move some vertices by one ulp (math.nextafter): near-degenerate input, decided exactly."""
-    out = []
+def nudge(rings, moves):
+    """Move the vertices named by `moves` ((vertex, axis, up), counted over all rings) by one ulp."""
+    flat = [list(map(float, p)) for ring in rings for p in ring]
+    for vertex, axis, up in moves:
+        p = flat[vertex % len(flat)]
+        p[axis] = math.nextafter(p[axis], math.inf if up else -math.inf)
+    out, start = [], 0
     for ring in rings:
-        ring = [list(map(float, p)) for p in ring]
-        for p in ring:
-            if draw(st.integers(0, 4)) == 0:
-                axis = draw(st.integers(0, 1))
-                p[axis] = math.nextafter(p[axis], draw(st.sampled_from([math.inf, -math.inf])))
-        out.append(ring)
+        out.append(flat[start:start + len(ring)])
+        start += len(ring)
     return out
 
 
-@given(star_polygons(), st.lists(star_polygons(), max_size=2), st.data())
+def nudged(rings):
+    """Some vertices moved by one ulp (math.nextafter), drawn last: near-degenerate input."""
+    moves = st.lists(st.tuples(st.integers(0, 200), st.integers(0, 1), st.booleans()), max_size=6)
+    return moves.map(lambda m: nudge(rings, m))
+
+
+star_rings = st.tuples(star_polygons(), st.lists(star_polygons(), max_size=2)).map(
+    lambda oh: [oh[0]] + [[(x / 8, y / 8) for x, y in h] for h in oh[1]])
+
+
+@given(star_rings.flatmap(lambda rings: st.tuples(st.just(rings), nudged(rings))))
 @SETTINGS
-@example(outer=[(0, -1), (1, 0), (0, 1), (-1, 0)], holes=[], data=None)
-def test_random_polygons_valid_or_rejected(outer, holes, data):
-    rings = [outer] + [[(x / 8, y / 8) for x, y in h] for h in holes]
+@example(([[(0, -1), (1, 0), (0, 1), (-1, 0)]], [[(0.0, -1.0), (1.0, 0.0), (0.0, 1.0), (-1.0, 0.0)]]))
+def test_random_polygons_valid_or_rejected(case):
+    rings, near = case
     check(rings)
-    if data is not None:
-        check(data.draw(nudged(rings)))
+    check(near)
 
 
-@given(cell_polygons(), st.data())
-@SETTINGS
-def test_duplicates_and_collinear_inserted(polygon, data):
-    rings, _ = polygon
-    out = []
-    for ring in rings:
+def with_duplicates_and_collinear(rings, choices, closing):
+    """Insert after each vertex nothing (0, 3), a duplicate (1) or the edge's midpoint (2)."""
+    out, k = [], 0
+    for ring, close in zip(rings, closing):
         new = []
         for i, p in enumerate(ring):
             new.append(p)
             q = ring[(i + 1) % len(ring)]
-            choice = data.draw(st.integers(0, 3))
-            if choice == 1:
+            if choices[k] == 1:
                 new.append(p)  # a consecutive duplicate
-            elif choice == 2:
+            elif choices[k] == 2:
                 new.append(((p[0] + q[0]) / 2, (p[1] + q[1]) / 2))  # a collinear vertex
-        if data.draw(st.booleans()):
-            new.append(new[0])  # the closing point repeated
-        out.append(new)
-    check(out)
+            k += 1
+        out.append(new + [new[0]] if close else new)  # the closing point repeated, or not
+    return out
 
 
-@given(cell_polygons(), st.data())
-@SETTINGS
-def test_near_degenerate_cells_valid_or_rejected(polygon, data):
+def duplicates_and_collinear(polygon):
     rings, _ = polygon
-    check(data.draw(nudged(rings)))
+    n = sum(len(ring) for ring in rings)
+    return st.tuples(st.lists(st.integers(0, 3), min_size=n, max_size=n),
+                     st.lists(st.booleans(), min_size=len(rings), max_size=len(rings))).map(
+        lambda drawn: with_duplicates_and_collinear(rings, *drawn))
+
+
+@given(cell_polygons().flatmap(duplicates_and_collinear))
+@SETTINGS
+def test_duplicates_and_collinear_inserted(rings):
+    check(rings)
+
+
+@given(cell_polygons().flatmap(lambda polygon: nudged(polygon[0])))
+@SETTINGS
+def test_near_degenerate_cells_valid_or_rejected(rings):
+    check(rings)
