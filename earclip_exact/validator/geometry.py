@@ -16,7 +16,6 @@ import numpy as np
 from predicates import intersection_point, orient2d, orient2d_batch, ring_orientation
 from predicates import ring_orientations as ring_orientations_of
 
-from .chain import next_in_ring
 
 _MAX_CELLS = 64  # a box over more grid cells than this is paired directly
 

@@ -61,7 +61,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ..errors import InputError, TriangulationDefectError
+from ..errors import TriangulationDefectError
 from ..fill_rules import check_fill_rule, filling
 from .chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
                              reduce_on_lines, triangle_edges)
