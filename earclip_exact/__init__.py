@@ -13,8 +13,8 @@ _EXPORTS = {
     "validate": "validator", "is_valid_triangulation": "validator",
     "check_triangulation": "validator", "ValidationReport": "validator", "DefectKind": "validator",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",
-    "TriangulationDefectError": "errors", "InternalError": "errors", "check_rounded": "triangulator.fillrule",
-    "RoundingReport": "triangulator.fillrule", "insert_points": "mesh.refinement",
+    "TriangulationDefectError": "errors", "InternalError": "errors", "check_rounded": "validator",
+    "RoundingReport": "validator", "insert_points": "mesh.refinement",
     "quality_report": "mesh.quality",
 }
 
