@@ -41,7 +41,7 @@ from predicates import orient2d, ring_orientation
 from ..errors import InternalError, InvalidPolygonError
 from . import core
 from .fillrule import WindingOutOfRange, boundary_of_edges
-from .planar import Boundary
+from .planar import Boundary, clean_ring, number_points
 from .witness import find_witness
 
 
@@ -49,24 +49,13 @@ class _Rings:
     """Input rings cleaned of repeated points and oriented: outer counter-clockwise, holes clockwise."""
 
     def __init__(self, polygon):
-        self.points = []  # distinct points by id
-        self.representative = []
-        ids = {}
         xs, ys = polygon.xs, polygon.ys
-        self.vertex_pid = []
-        for i in range(len(xs)):
-            key = (xs[i], ys[i])
-            pid = ids.get(key)
-            if pid is None:
-                pid = ids[key] = len(self.points)
-                self.points.append(key)
-                self.representative.append(i)
-            self.vertex_pid.append(pid)
+        self.points, self.representative, self.vertex_pid = number_points(polygon)
         self.edges = []  # (from pid, to pid)
         self.edge_origin = []  # (ring, edge index within the ring as given)
         for ring in range(polygon.ring_count):
             start = polygon.ring_starts[ring]
-            order = self._clean(polygon.ring_range(ring))
+            order = clean_ring(polygon.ring_range(ring), self.vertex_pid)
             if len(order) < 2:
                 continue
             sign = ring_orientation([xs[i] for i in order], [ys[i] for i in order])
@@ -78,17 +67,6 @@ class _Rings:
                     a, b = b, a
                 self.edges.append((a, b))
                 self.edge_origin.append((ring, i - start))
-
-    def _clean(self, indices):
-        """Vertex indices of a ring without consecutive repeats or a repeated closing point."""
-        order = []
-        for i in indices:
-            if not order or self.vertex_pid[order[-1]] != self.vertex_pid[i]:
-                order.append(i)
-        while len(order) > 1 and self.vertex_pid[order[-1]] == self.vertex_pid[order[0]]:
-            order.pop()
-        return order
-
 
 
 def build_boundary(polygon):

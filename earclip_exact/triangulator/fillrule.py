@@ -35,7 +35,7 @@ import functools
 from predicates import orient2d, to_float
 
 from .arrangement import edge_grid, split_edges
-from .planar import Boundary, cancel_pieces, trace_loops
+from .planar import Boundary, cancel_pieces, clean_ring, number_points, trace_loops
 from .witness import winding_left_of
 from ..errors import InternalError
 from ..fill_rules import check_fill_rule, filling
@@ -46,23 +46,10 @@ def read_rings_as_given(polygon):
     Consecutive repeated points and a repeated closing point are dropped; rings with fewer than
     two distinct points have no edges.
     """
-    points, representative, vertex_pid = [], [], []
-    ids = {}
-    for i, key in enumerate(zip(polygon.xs, polygon.ys)):
-        pid = ids.get(key)
-        if pid is None:
-            pid = ids[key] = len(points)
-            points.append(key)
-            representative.append(i)
-        vertex_pid.append(pid)
+    points, representative, vertex_pid = number_points(polygon)
     edges = []
     for ring in range(polygon.ring_count):
-        order = []
-        for i in polygon.ring_range(ring):
-            if not order or order[-1] != vertex_pid[i]:
-                order.append(vertex_pid[i])
-        while len(order) > 1 and order[-1] == order[0]:
-            order.pop()
+        order = [vertex_pid[i] for i in clean_ring(polygon.ring_range(ring), vertex_pid)]
         if len(order) >= 2:
             edges.extend(zip(order, order[1:] + order[:1]))
     return points, representative, edges

@@ -3,6 +3,8 @@
 Both builders end in the same place: a set of directed edges between distinct points, each with
 the region on its left, pieces running both ways cancelled (``cancel_pieces``), walked into loops
 (``trace_loops``) and returned as a ``Boundary``, which hole bridging and ear clipping consume.
+Both read the rings the same way: points numbered by exact equality (``number_points``) and
+rings cleaned of repeated points (``clean_ring``).
 Imports nothing from the project.
 """
 
@@ -29,6 +31,31 @@ class Boundary:
         self.representative = representative
         self.loops = loops
         self.new_points = list(new_points)  # exact points not in the input (fill-rule crossings)
+
+
+def number_points(polygon):
+    """Distinct points by id (exact equality), the first input vertex at each, and each vertex's id."""
+    points, representative, vertex_pid = [], [], []
+    ids = {}
+    for i, key in enumerate(zip(polygon.xs, polygon.ys)):
+        pid = ids.get(key)
+        if pid is None:
+            pid = ids[key] = len(points)
+            points.append(key)
+            representative.append(i)
+        vertex_pid.append(pid)
+    return points, representative, vertex_pid
+
+
+def clean_ring(indices, vertex_pid):
+    """Vertex indices of a ring without consecutive repeats or a repeated closing point."""
+    order = []
+    for i in indices:
+        if not order or vertex_pid[order[-1]] != vertex_pid[i]:
+            order.append(i)
+    while len(order) > 1 and vertex_pid[order[-1]] == vertex_pid[order[0]]:
+        order.pop()
+    return order
 
 
 def bounding_box(points):
