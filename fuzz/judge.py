@@ -82,7 +82,7 @@ def judge_triangles(rings, outcome):
         return [f"validator_error:{type(exc).__name__}"]
     kinds = set()
     for defect in report.defects:
-        kinds.add("generator_ill_formed" if defect.kind == "ill_formed_input" else defect.kind)
+        kinds.add("generator_ill_formed" if defect.kind == "ill_formed_input" else str(defect.kind))
     if report.valid and not report.conforming:
         if report.t_junctions:
             kinds.add("t_junction")
