@@ -202,7 +202,7 @@ def read_polygon(polygon):
     >>> read_polygon([[(0, 0), (float("nan"), 0), (1, 1)]])
     Traceback (most recent call last):
     ...
-    earclip_exact.errors.InputError: ring 0, vertex 1: coordinate nan is not finite (NaN or infinite)
+    earclip_exact.errors.InputError: ring 0: vertex 1 has a coordinate that is not finite: (nan, 0)
     """
     polygons = _geojson_polygons(polygon)
     dims = "geojson" if polygons is not None else "plain"
