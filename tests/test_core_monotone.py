@@ -16,7 +16,7 @@ from hypothesis import HealthCheck, given, settings
 
 from earclip_exact import validate
 from earclip_exact.triangulator import core
-from earclip_exact.triangulator.boundary import ring_area_sign
+from predicates import ring_orientation
 from earclip_exact.triangulator.inputs import read_polygon
 from fuzz.strategies import cases
 from oracle import TRANSFORMS, region_area2, transform_rings, triangles_area2
@@ -33,7 +33,7 @@ def monotone(rings):
     """Triangles of the monotone sweep as lists of input vertex indices, or None when the
     pre-pass rejects the rings."""
     polygon = read_polygon(rings)
-    loops = core.boundary_strict(polygon, ring_area_sign)
+    loops = core.boundary_strict(polygon, ring_orientation)
     if isinstance(loops, tuple):
         return None
     points = list(zip(polygon.xs, polygon.ys))
