@@ -13,10 +13,11 @@ _EXPORTS = {
     "triangulate_float64": "earcut_compat", "Triangulation": "result", "refine": "mesh.refinement",
     "validate": "validator", "is_valid_triangulation": "validator",
     "check_triangulation": "validator", "ValidationReport": "validator", "validate_many": "validator",
+    "DefectKind": "validator",
     "EarclipError": "errors", "InputError": "errors", "InvalidPolygonError": "errors",
-    "TriangulationDefectError": "errors", "InputShapeError": "errors",
-    "OptionalDependencyError": "errors", "check_rounded": "triangulator.fillrule",
-    "RoundingReport": "triangulator.fillrule", "insert_points": "mesh.refinement",
+    "TriangulationDefectError": "errors", "InputShapeError": "errors", "InternalError": "errors",
+    "OptionalDependencyError": "errors", "check_rounded": "validator",
+    "RoundingReport": "validator", "insert_points": "mesh.refinement",
     "quality_report": "mesh.quality",
     "triangulate_many": "batch", "TriangulationBatch": "batch",
 }
@@ -33,6 +34,7 @@ if TYPE_CHECKING:  # what type checkers see (re-exported "as" themselves); at ru
     from .errors import EarclipError as EarclipError  # noqa: F401
     from .errors import InputError as InputError  # noqa: F401
     from .errors import InputShapeError as InputShapeError  # noqa: F401
+    from .errors import InternalError as InternalError  # noqa: F401
     from .errors import InvalidPolygonError as InvalidPolygonError  # noqa: F401
     from .errors import OptionalDependencyError as OptionalDependencyError  # noqa: F401
     from .errors import TriangulationDefectError as TriangulationDefectError  # noqa: F401
@@ -40,9 +42,10 @@ if TYPE_CHECKING:  # what type checkers see (re-exported "as" themselves); at ru
     from .mesh.refinement import insert_points as insert_points  # noqa: F401
     from .mesh.refinement import refine as refine  # noqa: F401
     from .result import Triangulation as Triangulation  # noqa: F401
-    from .triangulator.fillrule import RoundingReport as RoundingReport  # noqa: F401
-    from .triangulator.fillrule import check_rounded as check_rounded  # noqa: F401
+    from .validator import DefectKind as DefectKind  # noqa: F401
+    from .validator import RoundingReport as RoundingReport  # noqa: F401
     from .validator import ValidationReport as ValidationReport  # noqa: F401
+    from .validator import check_rounded as check_rounded  # noqa: F401
     from .validator import check_triangulation as check_triangulation  # noqa: F401
     from .validator import is_valid_triangulation as is_valid_triangulation  # noqa: F401
     from .validator import validate as validate  # noqa: F401

@@ -11,7 +11,7 @@ are in the output); 2 for unusable input or options.
 import sys
 import time
 
-from ..api import FILL_RULES
+from ..fill_rules import FILL_RULES
 from ..batch import triangulate_many
 from ..errors import InputError
 

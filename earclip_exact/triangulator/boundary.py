@@ -36,72 +36,29 @@ in area is rejected wherever its lobes make w leave {0, 1}.
 from fractions import Fraction
 
 import numpy as np
-from predicates import orient2d
+from predicates import orient2d, ring_orientation
 
 from ..errors import InternalError, InvalidPolygonError
 from . import core
 from .fillrule import WindingOutOfRange, boundary_of_edges
-from .planar import Boundary
+from .planar import Boundary, clean_ring, number_points
 from .witness import find_witness
-
-_EPS = 2.0 ** -53
-
-
-def ring_area_sign(xs, ys):
-    """Sign (-1, 0, 1) of the exact signed area of a closed ring given by coordinate lists."""
-    n = len(xs)
-    if n < 3:
-        return 0
-    if all(type(v) is float for v in xs) and all(type(v) is float for v in ys):
-        x = np.array(xs)
-        y = np.array(ys)
-        xn = np.roll(x, -1)
-        yn = np.roll(y, -1)
-        with np.errstate(all="ignore"):
-            left = x * yn
-            right = xn * y
-            area = float(np.sum(left - right))
-            magnitude = float(np.sum(np.abs(left)) + np.sum(np.abs(right)))
-        # Every product and difference rounds with relative error eps, the sum adds at most
-        # (n - 1) eps of the magnitude; (n + 3) eps (1 + 1e-3) bounds it all for n < 2**40.
-        if 2.0 ** -800 <= magnitude <= 2.0 ** 1000 and n < 2 ** 40:
-            bound = (n + 3) * _EPS * magnitude * 1.001
-            if area > bound:
-                return 1
-            if area < -bound:
-                return -1
-    total = Fraction(0)
-    for i in range(n):
-        j = i + 1 if i + 1 < n else 0
-        total += Fraction(xs[i]) * Fraction(ys[j]) - Fraction(xs[j]) * Fraction(ys[i])
-    return (total > 0) - (total < 0)
 
 
 class _Rings:
     """Input rings cleaned of repeated points and oriented: outer counter-clockwise, holes clockwise."""
 
     def __init__(self, polygon):
-        self.points = []  # distinct points by id
-        self.representative = []
-        ids = {}
         xs, ys = polygon.xs, polygon.ys
-        self.vertex_pid = []
-        for i in range(len(xs)):
-            key = (xs[i], ys[i])
-            pid = ids.get(key)
-            if pid is None:
-                pid = ids[key] = len(self.points)
-                self.points.append(key)
-                self.representative.append(i)
-            self.vertex_pid.append(pid)
+        self.points, self.representative, self.vertex_pid = number_points(polygon)
         self.edges = []  # (from pid, to pid)
         self.edge_origin = []  # (ring, edge index within the ring as given)
         for ring in range(polygon.ring_count):
             start = polygon.ring_starts[ring]
-            order = self._clean(polygon.ring_range(ring))
+            order = clean_ring(polygon.ring_range(ring), self.vertex_pid)
             if len(order) < 2:
                 continue
-            sign = ring_area_sign([xs[i] for i in order], [ys[i] for i in order])
+            sign = ring_orientation([xs[i] for i in order], [ys[i] for i in order])
             want = 1 if polygon.is_outer[ring] else -1
             steps = [(order[k], order[(k + 1) % len(order)]) for k in range(len(order))]
             for i, j in steps:
@@ -110,17 +67,6 @@ class _Rings:
                     a, b = b, a
                 self.edges.append((a, b))
                 self.edge_origin.append((ring, i - start))
-
-    def _clean(self, indices):
-        """Vertex indices of a ring without consecutive repeats or a repeated closing point."""
-        order = []
-        for i in indices:
-            if not order or self.vertex_pid[order[-1]] != self.vertex_pid[i]:
-                order.append(i)
-        while len(order) > 1 and self.vertex_pid[order[-1]] == self.vertex_pid[order[0]]:
-            order.pop()
-        return order
-
 
 
 def build_boundary(polygon):
@@ -135,7 +81,7 @@ def build_boundary(polygon):
     InvalidPolygonError
         When the winding number is outside {0, 1} somewhere.
     """
-    result = core.boundary_strict(polygon, ring_area_sign)
+    result = core.boundary_strict(polygon, ring_orientation)
     if not core.is_failure(result):
         n = len(polygon.xs)
         return Boundary(list(zip(polygon.xs, polygon.ys)), list(range(n)), result)
@@ -161,7 +107,7 @@ def boundary_after_failure(polygon, failure):
     def fail(reason, bases, origins, found=None):
         found = found or find_witness(bases, rings.edges, points)
         if found is None:  # cannot happen: the checks only fail where w leaves {0, 1}
-            raise AssertionError(f"no witness found for an ill-formed polygon ({reason})")
+            raise InternalError(f"no witness found for an ill-formed polygon ({reason})", "witness search")
         witness, w = found
         origin = sorted({_origin_of(polygon, i) for i in origins})
         raise InvalidPolygonError(reason, witness, w, rings=sorted({r for r, _ in origin}),
@@ -174,7 +120,7 @@ def boundary_after_failure(polygon, failure):
         p = vertex(where[0])
         fail(message, [p], _edges_through(polygon, p))
     if status != core.CROSSING:
-        raise AssertionError(f"unexpected status {status} from the compiled pre-pass: {message}")
+        raise InternalError(f"unexpected status {status}: {message}", "core")
     a, b, c, d = (tuple(map(Fraction, vertex(i))) for i in where[:4])
     x = _crossing_point(a, b, c, d)
     involved = list(where[4:6])

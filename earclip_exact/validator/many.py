@@ -13,7 +13,8 @@ import numpy as np
 from ..errors import InputError
 from .compiled import PROVEN, certify
 from .inputs import read_coordinates, read_rings, read_triangles
-from .validation import FILL_RULES, proven_report, validate
+from ..fill_rules import check_fill_rule
+from .validation import proven_report, validate
 
 
 def validate_many(polygons, triangles, vertices=None, vertex_offsets=None, triangle_offsets=None, *,
@@ -58,8 +59,7 @@ def validate_many(polygons, triangles, vertices=None, vertex_offsets=None, trian
     >>> [r.valid for r in reports]
     [True, False]
     """
-    if fill_rule is not None and (not isinstance(fill_rule, str) or fill_rule not in FILL_RULES):
-        raise InputError(f"unknown fill rule {fill_rule!r}; expected one of {', '.join(FILL_RULES)}", "fill_rule")
+    check_fill_rule(fill_rule, allow_none=True)
     status = None
     if hasattr(triangles, "triangles") and hasattr(triangles, "vertex_offsets"):
         batch = triangles

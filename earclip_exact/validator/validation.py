@@ -88,12 +88,14 @@ is a ``gap`` (region not covered), above 0 an ``excess`` (covered twice, or outs
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import Enum
 from fractions import Fraction
 from typing import Any
 
 import numpy as np
 
 from ..errors import InputError, TriangulationDefectError
+from ..fill_rules import check_fill_rule, filling
 from .chain import (area_of_residual, cancel_by_id, oriented_boundary_edges,
                              reduce_on_lines, triangle_edges)
 from .geometry import (beside, boxes, centroid_point, coverage_at, filled_boundary, find_ill_formed,
@@ -103,21 +105,34 @@ from .compiled import PROVEN, certify_raw
 from .inputs import number_input, read_input, with_points
 from .wellformed import a_proper_crossing, prove_well_formed
 
-FILL_RULES = {  # which winding numbers a fill rule fills
-    "evenodd": lambda w: w % 2 != 0,
-    "nonzero": lambda w: w != 0,
-    "positive": lambda w: w > 0,
-    "negative": lambda w: w < 0,
-    "abs_geq_two": lambda w: abs(w) >= 2,
-}
 MAX_CLASSIFIED = 500  # beyond this many mismatched pieces, the rest are reported unclassified
+
+
+class DefectKind(str, Enum):
+    """What a defect is. A ``str`` (``kind == "gap"``, JSON and dict keys see the plain name)."""
+
+    CLOCKWISE_TRIANGLE = "clockwise_triangle"
+    ZERO_AREA_TRIANGLE = "zero_area_triangle"
+    OUTSIDE_REGION = "outside_region"
+    OVERLAP = "overlap"
+    GAP = "gap"
+    EXCESS = "excess"
+    BOUNDARY_MISMATCH = "boundary_mismatch"
+    STEINER_POINT = "steiner_point"
+    T_JUNCTION = "t_junction"
+    ILL_FORMED_INPUT = "ill_formed_input"
+
+    __hash__ = str.__hash__  # hash as the plain name, so either finds a dict entry
+
+    def __str__(self):
+        return self.value
 
 
 @dataclass(frozen=True)
 class Defect:
-    """Base class of what the validator reports; ``kind`` names it."""
+    """Base class of what the validator reports; ``kind`` (a DefectKind) names it."""
 
-    kind: str
+    kind: DefectKind
 
     def __str__(self):
         return self.kind.replace("_", " ")
@@ -134,8 +149,9 @@ class TriangleDefect(Defect):
     corners: tuple = ()
 
     def __str__(self):
-        what = {"clockwise_triangle": "is clockwise", "zero_area_triangle": "has zero area",
-                "outside_region": "lies outside the region"}.get(self.kind, self.kind)
+        what = {DefectKind.CLOCKWISE_TRIANGLE: "is clockwise",
+                DefectKind.ZERO_AREA_TRIANGLE: "has zero area",
+                DefectKind.OUTSIDE_REGION: "lies outside the region"}.get(self.kind, self.kind)
         return f"triangle {self.triangle} {what}: corners {format_points(self.corners)}"
 
 
@@ -168,8 +184,8 @@ class BoundaryDefect(Defect):
     boundary_multiplicity: int = 0
 
     def __str__(self):
-        what = {"gap": "gap (not covered)", "excess": "excess (covered twice or outside)"}.get(
-            self.kind, "boundary mismatch")
+        what = {DefectKind.GAP: "gap (not covered)",
+                DefectKind.EXCESS: "excess (covered twice or outside)"}.get(self.kind, "boundary mismatch")
         return (f"{what} on the {self.side or 'unknown'} of the segment {format_points((self.start, self.end))}"
                 f" (triangle edges {self.triangle_multiplicity}, region boundary {self.boundary_multiplicity})")
 
@@ -247,8 +263,8 @@ class ValidationReport:
         """Number of defects per kind (T-junctions and Steiner points included under their kinds)."""
         out = {}
         for d in self.defects + self.t_junctions + ([] if any(
-                d.kind == "steiner_point" for d in self.defects) else self.steiner_points):
-            out[d.kind] = out.get(d.kind, 0) + 1
+                d.kind == DefectKind.STEINER_POINT for d in self.defects) else self.steiner_points):
+            out[d.kind.value] = out.get(d.kind.value, 0) + 1
         return out
 
     def to_json(self):
@@ -339,14 +355,11 @@ def validate(rings: Any, triangles: Any, vertices: Any = None, *, allow_steiner:
     >>> report.valid, report.area_deviation, sorted(report.counts())
     (False, Fraction(-2, 1), ['gap'])
     >>> validate(square, [[0, 2, 1], [0, 2, 3]]).defects[0].kind
-    'clockwise_triangle'
+    <DefectKind.CLOCKWISE_TRIANGLE: 'clockwise_triangle'>
     """
     if allow_steiner is not True and allow_steiner is not False:
         raise InputError(f"allow_steiner must be True or False, got {allow_steiner!r}", "allow_steiner")
-    if fill_rule is not None:
-        if not isinstance(fill_rule, str) or fill_rule not in FILL_RULES:
-            raise InputError(f"unknown fill rule {fill_rule!r}; expected one of {', '.join(FILL_RULES)}",
-                             "fill_rule")
+    check_fill_rule(fill_rule, allow_none=True)
     triangles, vertices, fill_rule = unpack_triangulation(triangles, vertices, fill_rule)
     raw = read_input(rings, triangles, vertices)
     single = raw.outer is None or not any(raw.outer[1:])  # the compiled proof: one polygon
@@ -370,7 +383,7 @@ def proven_report(xy, n_triangles, t_junctions, missing):
     """
     point = lambda row: (Fraction(float(xy[row, 0])), Fraction(float(xy[row, 1])))
     found = sorted(t_junctions, key=lambda re: (re[1], float(xy[re[0], 0]), float(xy[re[0], 1])))
-    junctions = [TJunction("t_junction", row, point(row), e // 3, e % 3) for row, e in found]
+    junctions = [TJunction(DefectKind.T_JUNCTION, row, point(row), e // 3, e % 3) for row, e in found]
     conforming = not junctions and not missing
     return ValidationReport(True, conforming, [], [], junctions, Fraction(0), [], sorted(missing), n_triangles)
 
@@ -392,6 +405,18 @@ def unpack_triangulation(triangles, vertices, fill_rule):
     return triangles.triangles, list(exact), rule
 
 
+@dataclass
+class Chain:
+    """The 1-chain of triangle edges minus the boundary: the triangle edges (u, v) by corner, which
+    survived cancellation by id, the pieces left per supporting line, and the exact area deviation."""
+
+    tri_u: np.ndarray
+    tri_v: np.ndarray
+    survived: np.ndarray
+    pieces: list
+    deviation: Fraction
+
+
 class Validation:
     """One run of the validator; all state lives here, for the length of the call."""
 
@@ -402,43 +427,73 @@ class Validation:
         self.defects = []
 
     def run(self):
-        if self.fill_rule is None:
-            p = self.problem
-            # a ring of zero signed area has no orientation: it is taken as given (a degenerate
-            # one cancels on its own; a figure eight with lobes of equal area does not)
-            orientations = [1 if sign == 0 else sign * (1 if p.is_outer(k) else -1)
-                            for k, sign in enumerate(ring_orientations(p, p.rings))]
-            self.boundary = oriented_boundary_edges(p.rings, orientations)
-        else:
-            self.boundary = self.filled_region_boundary()
-        p = self.problem
-        tri = p.triangles
-        signs = orient_rows(p, tri[:, 0], tri[:, 1], tri[:, 2])
-        self.report_bad_orientations(signs)
+        """The stages, in order; each is a method below."""
+        self.boundary = self.region_boundary()
+        signs = self.orient_triangles()
         steiner = self.find_steiner_points()
-        tri_u, tri_v = triangle_edges(tri)
+        chain = self.reduce_chain()
+        overlapping = self.find_overlaps(signs, chain)
+        winding = self.diagnose_if_invalid(signs, chain, overlapping)
+        return self.conclude(steiner, chain, winding)
+
+    def region_boundary(self):
+        """Directed edges (u, v) of the region's boundary: the rings oriented, or the filled region's."""
+        if self.fill_rule is not None:
+            return self.filled_region_boundary()
+        p = self.problem
+        # a ring of zero signed area has no orientation: it is taken as given (a degenerate
+        # one cancels on its own; a figure eight with lobes of equal area does not)
+        orientations = [1 if sign == 0 else sign * (1 if p.is_outer(k) else -1)
+                        for k, sign in enumerate(ring_orientations(p, p.rings))]
+        return oriented_boundary_edges(p.rings, orientations)
+
+    def orient_triangles(self):
+        """orient2d of every triangle; clockwise and zero-area ones become defects."""
+        tri = self.problem.triangles
+        signs = orient_rows(self.problem, tri[:, 0], tri[:, 1], tri[:, 2])
+        self.report_bad_orientations(signs)
+        return signs
+
+    def reduce_chain(self):
+        """The 1-chain of triangle edges minus the boundary, cancelled by id and then per line."""
+        p = self.problem
+        tri_u, tri_v = triangle_edges(p.triangles)
         residual, survived = cancel_by_id(tri_u, tri_v, *self.boundary)
         pieces, _ = reduce_on_lines(residual, p.exact_point)
-        deviation = area_of_residual(residual, p.exact_point)
-        ccw_tri = np.where((signs < 0)[:, None], tri[:, ::-1], tri)
+        return Chain(tri_u, tri_v, survived, pieces, area_of_residual(residual, p.exact_point))
+
+    def find_overlaps(self, signs, chain):
+        """(k, 2) triangle index pairs whose interiors meet, each also a defect.
+
+        Nothing to search when the chain vanishes, every triangle is counter-clockwise and the
+        linear proof shows w <= 1: then coverage = w, which is 0 or 1.
+        """
+        p = self.problem
+        tri = p.triangles
+        if not chain.pieces and (signs > 0).all() and prove_well_formed(p, tri, self.boundary):
+            return np.zeros((0, 2), dtype=np.int64)
         nondegenerate = np.flatnonzero(signs != 0)
-        if not pieces and (signs > 0).all() and prove_well_formed(p, tri, self.boundary):
-            overlaps = np.zeros((0, 2), dtype=np.int64)  # coverage = w, and w is 0 or 1
-        else:
-            overlaps = overlapping_pairs(p, ccw_tri[nondegenerate])
-        for i, j in nondegenerate[overlaps].tolist():
-            self.defects.append(OverlapDefect("overlap", (min(i, j), max(i, j))))
-        winding = []
-        if pieces or self.defects:
-            suspects = np.unique(np.concatenate([np.flatnonzero(signs <= 0),
-                                                 nondegenerate[overlaps.reshape(-1)]]))
-            winding = self.diagnose(tri, signs, pieces, survived, suspects)
-        t_junctions = self.find_t_junctions(tri_u, tri_v, survived)
+        ccw_tri = np.where((signs < 0)[:, None], tri[:, ::-1], tri)
+        overlapping = nondegenerate[overlapping_pairs(p, ccw_tri[nondegenerate])].reshape(-1, 2)
+        for i, j in overlapping.tolist():
+            self.defects.append(OverlapDefect(DefectKind.OVERLAP, (min(i, j), max(i, j))))
+        return overlapping
+
+    def diagnose_if_invalid(self, signs, chain, overlapping):
+        """The winding defects, after classifying every defect (nothing to do for a valid result)."""
+        if not chain.pieces and not self.defects:
+            return []
+        suspects = np.unique(np.concatenate([np.flatnonzero(signs <= 0), overlapping.reshape(-1)]))
+        return self.diagnose(self.problem.triangles, signs, chain.pieces, chain.survived, suspects)
+
+    def conclude(self, steiner, chain, winding):
+        """The report: the verdicts, then conformity (T-junctions, boundary corners missing)."""
+        t_junctions = self.find_t_junctions(chain.tri_u, chain.tri_v, chain.survived)
         missing = self.missing_boundary_corners()
         valid = not self.defects
         conforming = valid and not t_junctions and not missing
-        return ValidationReport(valid, conforming, self.defects, steiner, t_junctions, deviation, winding,
-                                missing, len(tri))
+        return ValidationReport(valid, conforming, self.defects, steiner, t_junctions, chain.deviation,
+                                winding, missing, len(self.problem.triangles))
 
     def filled_region_boundary(self):
         """Directed edges (u, v) of the boundary of {rule(w)}, w from the rings as given.
@@ -448,7 +503,7 @@ class Validation:
         """
         p = self.problem
         raw = oriented_boundary_edges(p.rings, [1] * len(p.rings))
-        pieces = filled_boundary(p, raw, FILL_RULES[self.fill_rule])
+        pieces = filled_boundary(p, raw, filling(self.fill_rule))
         self.problem = p = with_points(p, {q for piece in pieces for q in piece})
         ids = {p.exact_point(i): i for i in range(len(p.xy))}
         u = [ids[a] if jump > 0 else ids[b] for (a, b), jump in pieces.items()]
@@ -458,7 +513,7 @@ class Validation:
     def report_bad_orientations(self, signs):
         p = self.problem
         for t in np.flatnonzero(signs <= 0).tolist():
-            kind = "clockwise_triangle" if signs[t] < 0 else "zero_area_triangle"
+            kind = DefectKind.CLOCKWISE_TRIANGLE if signs[t] < 0 else DefectKind.ZERO_AREA_TRIANGLE
             corners = tuple(p.exact_point(v) for v in p.triangles[t].tolist())
             self.defects.append(TriangleDefect(kind, t, corners))
 
@@ -469,7 +524,7 @@ class Validation:
         by_point = {}
         for k in new.tolist():
             by_point.setdefault(int(corners[k]), []).append(k // 3)
-        found = [SteinerPoint("steiner_point", p.exact_point(v), tuple(sorted(set(ts))))
+        found = [SteinerPoint(DefectKind.STEINER_POINT, p.exact_point(v), tuple(sorted(set(ts))))
                  for v, ts in sorted(by_point.items())]
         if not self.allow_steiner:
             self.defects.extend(found)
@@ -491,28 +546,28 @@ class Validation:
                 p, self.boundary, self.suspect_box(tri[suspects], pieces))
         winding = []
         if ill is not None:
-            winding.append(IllFormedInput("ill_formed_input", ill[0], ill[1]))
+            winding.append(IllFormedInput(DefectKind.ILL_FORMED_INPUT, ill[0], ill[1]))
             self.defects.extend(winding)
         tri_box = boxes(p.xy, tri[:, 0], tri[:, 1], tri[:, 2]) if len(tri) else None
         for n, piece in enumerate(pieces):
             base = dict(start=piece.start, end=piece.end, triangle_multiplicity=piece.triangle_mult,
                         boundary_multiplicity=piece.boundary_mult)
             if n >= MAX_CLASSIFIED:
-                self.defects.append(BoundaryDefect("boundary_mismatch", **base))
+                self.defects.append(BoundaryDefect(DefectKind.BOUNDARY_MISMATCH, **base))
                 continue
             for side_sign, side in ((1, "left"), (-1, "right")):
                 point = beside(piece.start, piece.end, side_sign)
                 cov = coverage_at(p, tri, signs, tri_box, point) if tri_box is not None else 0
                 value = cov - winding_at(p, self.boundary, edge_box, point)
                 if value:
-                    kind = "gap" if value < 0 else "excess"
+                    kind = DefectKind.GAP if value < 0 else DefectKind.EXCESS
                     self.defects.append(BoundaryDefect(kind, side=side, value=value, **base))
         touched = np.unique(np.flatnonzero(survived) // 3)
         for t in touched[signs[touched] > 0][:MAX_CLASSIFIED].tolist():
             w = winding_at(p, self.boundary, edge_box, centroid_point(p, tri[t].tolist()))
             if w != 1:
                 corners = tuple(p.exact_point(v) for v in tri[t].tolist())
-                self.defects.append(TriangleDefect("outside_region", t, corners))
+                self.defects.append(TriangleDefect(DefectKind.OUTSIDE_REGION, t, corners))
         return winding
 
     def find_ill_formed_quickly(self):
@@ -558,7 +613,7 @@ class Validation:
             used_input = np.flatnonzero(p.is_input & used)
             for v, e in points_inside_edges(p, used_input, tri_u[edges], tri_v[edges]):
                 found.add((v, int(edges[e])))
-        return [TJunction("t_junction", int(p.first_row[v]), p.exact_point(v), e // 3, e % 3)
+        return [TJunction(DefectKind.T_JUNCTION, int(p.first_row[v]), p.exact_point(v), e // 3, e % 3)
                 for v, e in sorted(found, key=lambda ve: (ve[1], ve[0]))]
 
     def missing_boundary_corners(self):

@@ -20,7 +20,7 @@
 // two are mirror images of each other. "Left/right" below means lexicographically smaller/larger,
 // "below/above" the order of the status.
 //
-// Status. The edges crossing the sweep line, ordered bottom to top by Below (boundary.hpp). The
+// Status. The edges crossing the sweep line, ordered bottom to top by EndsBelow. The
 // winding number changes by one across each, so the intervals between consecutive edges are
 // alternately outside and inside; an inside interval (a "region") lies above an edge directed
 // left to right (its lower edge) and below one directed right to left (its upper edge). Each
@@ -87,6 +87,40 @@
 namespace eec {
 
 namespace monotone_detail {
+
+// The status order: edge e below edge f, each given by its ends (lo[e] < hi[e] in sweep order);
+// the order of boundary.hpp's `Below`, on the ends' point ids. Collinear edges by id. `At` finds
+// a point's place (heterogeneous lookup).
+template <class P>
+struct EndsBelow {
+    using is_transparent = void;
+    struct At {
+        Index p;
+    };
+    const P* pts;
+    const std::vector<Index>* lo;
+    const std::vector<Index>* hi;
+    bool operator()(Index e, Index f) const {
+        if (e == f) return false;
+        Index el = (*lo)[e], eh = (*hi)[e], fl = (*lo)[f], fh = (*hi)[f];
+        if (pts->compare_xy(el, fl) >= 0) {
+            int s = pts->orient(fl, fh, el);
+            if (s == 0) s = pts->orient(fl, fh, eh);
+            if (s != 0) return s < 0;
+        } else {
+            int s = pts->orient(el, eh, fl);
+            if (s == 0) s = pts->orient(el, eh, fh);
+            if (s != 0) return s > 0;
+        }
+        return e < f;  // collinear: by id
+    }
+    bool operator()(Index e, At q) const {  // edge e passes strictly below point q
+        return pts->orient((*lo)[e], (*hi)[e], q.p) > 0;
+    }
+    bool operator()(At q, Index e) const {  // point q lies strictly below edge e
+        return pts->orient((*lo)[e], (*hi)[e], q.p) < 0;
+    }
+};
 
 enum Chain : std::uint8_t { LOWER = 0, UPPER = 1 };
 
@@ -400,7 +434,7 @@ std::vector<Triangle> triangulate_monotone(const P& pts, const std::vector<Index
     using Q = SweepOrder<P>;
     const Q q(pts, events);
     Sweep<Q> sweep(q, out);
-    using Cmp = Below<Q>;
+    using Cmp = EndsBelow<Q>;
     Cmp below_cmp{&q, &lo, &hi};
     using Status = std::set<Index, Cmp>;
     Status status(below_cmp);
