@@ -29,6 +29,8 @@ if TYPE_CHECKING:  # what type checkers see (re-exported "as" themselves); at ru
     # flake8: the names are used by importers of the package, not here.
     from .api import triangulate as triangulate  # noqa: F401
     from .api import triangulate_rings as triangulate_rings  # noqa: F401
+    from .batch import TriangulationBatch as TriangulationBatch  # noqa: F401
+    from .batch import triangulate_many as triangulate_many  # noqa: F401
     from .earcut_compat import earcut as earcut  # noqa: F401
     from .earcut_compat import triangulate_float64 as triangulate_float64  # noqa: F401
     from .errors import EarclipError as EarclipError  # noqa: F401
@@ -49,6 +51,7 @@ if TYPE_CHECKING:  # what type checkers see (re-exported "as" themselves); at ru
     from .validator import check_triangulation as check_triangulation  # noqa: F401
     from .validator import is_valid_triangulation as is_valid_triangulation  # noqa: F401
     from .validator import validate as validate  # noqa: F401
+    from .validator import validate_many as validate_many  # noqa: F401
 
 
 def __getattr__(name: str) -> Any:
