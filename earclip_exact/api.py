@@ -5,17 +5,16 @@ from collections.abc import Iterable
 from typing import Any
 
 import numpy as np
-from predicates import to_float
+from predicates import ring_orientation, to_float
 
 from .triangulator import core
-from .triangulator.boundary import boundary_after_failure, ring_area_sign
-from .errors import InputError
+from .triangulator.boundary import boundary_after_failure
+from .errors import InputError, InternalError
+from .fill_rules import FILL_RULES, check_fill_rule
 from .triangulator.inputs import read_polygon
 from .result import Triangulation
 from .triangulator.core import triangulate_loops
 from .types import Coordinate, FillRule, Method, PolygonLike
-
-FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 
 def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine: bool = False,
@@ -73,6 +72,8 @@ def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine
     InvalidPolygonError
         Under the strict rule, the winding number is outside {0, 1} somewhere; the error carries
         an exact ``witness`` point and its ``winding`` number.
+    InternalError
+        A bug (never the input's fault); it carries the input read, to be reported.
 
     Examples
     --------
@@ -89,13 +90,13 @@ def triangulate(rings: PolygonLike, *, fill_rule: FillRule | None = None, refine
                    ("fill_rule", "refine", "points", "method"))
     chosen = _check_method(method)
     polygon = read_polygon(rings)
-    if fill_rule is None:
-        result = _triangulate_strict(polygon, chosen)
-    else:
-        from .triangulator.fillrule import build_fill_boundary
-        result = _finish(polygon, build_fill_boundary(polygon, fill_rule), chosen)
-        result.fill_rule = fill_rule
     extra = None if points is None else list(points)
+    try:
+        result = (_triangulate_strict(polygon, chosen) if fill_rule is None
+                  else _triangulate_filled(polygon, fill_rule, chosen))
+    except InternalError as exc:
+        raise exc.attach_input("triangulate", rings=_as_read(polygon), fill_rule=fill_rule, refine=refine,
+                               points=extra, method=method)
     if extra:
         from .mesh.refinement import insert_points
         inserted: Triangulation = insert_points(result, extra)  # ends with a full pass of flips
@@ -132,8 +133,7 @@ def _check_options(fill_rule: object, refine: object, unknown: dict[str, Any] | 
     if unknown:
         raise InputError(f"unknown option{'s' if len(unknown) > 1 else ''} "
                          f"{', '.join(map(repr, sorted(unknown)))}; {function} takes {', '.join(known)}")
-    if fill_rule is not None and fill_rule not in FILL_RULES:
-        raise InputError(f"unknown fill_rule {fill_rule!r}; expected None or one of {FILL_RULES}")
+    check_fill_rule(fill_rule, allow_none=True)
     if refine is not False and refine is not True:
         raise InputError(f"refine must be True or False, got {refine!r}")
 
@@ -149,10 +149,31 @@ def _check_method(method: object) -> str:
 def _triangulate_strict(polygon: Any, method: str = "auto") -> Triangulation:
     """The strict rule: one call of the compiled pipeline; on a failure, the error with its
     witness, or (three edges crossing at one point) the exact arrangement's boundary."""
-    raw = core.triangulate_strict(polygon, ring_area_sign, method)
+    raw = core.triangulate_strict(polygon, ring_orientation, method)
     if not core.is_failure(raw):
         return _result(polygon, core.triangles_of(raw).copy())
     return _finish(polygon, boundary_after_failure(polygon, raw), method)
+
+
+def _triangulate_filled(polygon: Any, fill_rule: str, method: str = "auto") -> Triangulation:
+    """A fill rule: the rings as given, the boundary of the exact arrangement, then the core."""
+    from .triangulator.fillrule import build_fill_boundary
+    result = _finish(polygon, build_fill_boundary(polygon, fill_rule), method)
+    result.fill_rule = fill_rule
+    return result
+
+
+def _as_read(polygon: Any) -> Any:
+    """The rings as read, exact, in a form ``triangulate`` takes back with the same ring roles."""
+    rings = [[(polygon.xs[i], polygon.ys[i]) for i in polygon.ring_range(r)] for r in range(polygon.ring_count)]
+    if polygon.is_outer == [True] + [False] * (len(rings) - 1):
+        return rings
+    polygons: list[list[Any]] = []
+    for ring, outer in zip(rings, polygon.is_outer):
+        if outer or not polygons:
+            polygons.append([])
+        polygons[-1].append(ring)
+    return {"type": "MultiPolygon", "coordinates": polygons}
 
 
 def _finish(polygon: Any, boundary: Any, method: str = "auto") -> Triangulation:

@@ -13,8 +13,15 @@ import time
 
 
 def cap_memory(megabytes):
-    """Limit this process's address space, so a runaway target fails here and not in the machine."""
+    """Limit this process's address space, so a runaway target fails here and not in the machine.
+
+    Not under AddressSanitizer (its runtime preloaded, as in the sanitizer job of .ci/run): ASan
+    reserves terabytes of shadow address space and cannot start under such a cap.
+    """
+    import os
     import resource
+    if "libasan" in os.environ.get("LD_PRELOAD", ""):
+        return
     if megabytes > 0:
         limit = int(megabytes) << 20
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))

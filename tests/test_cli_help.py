@@ -13,7 +13,7 @@ from earclip_exact.cli.main import COMMANDS
 from earclip_exact.peers import compare
 
 ROOT = Path(__file__).resolve().parent.parent
-OWN_COMMANDS = [c for c in COMMANDS if c not in ("compare", "fuzz")]
+OWN_COMMANDS = [c.replace("_", "-") for c in COMMANDS if c not in ("compare", "fuzz")]  # module -> command
 
 
 def test_version(capsys):
@@ -104,7 +104,8 @@ def test_compare_shows_progress_with_a_real_peer(tmp_path, capsys):
     assert f"compare: {peer}: 2/2 fixtures" in captured.err and f"| {peer} | 2 |" in captured.out
 
 
-BENCHMARKS = sorted(p.name for p in (ROOT / "benchmarks").glob("*.py") if p.name != "common.py")
+HELPERS = ("common.py", "glyphs.py")  # modules the benchmarks import, not scripts
+BENCHMARKS = sorted(p.name for p in (ROOT / "benchmarks").glob("*.py") if p.name not in HELPERS)
 
 
 @pytest.mark.parametrize("script", BENCHMARKS)

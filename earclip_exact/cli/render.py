@@ -3,6 +3,7 @@
 The triangles are validated first, and their defects are highlighted with a legend.
 """
 from ..errors import InputError
+from ..fill_rules import FILL_RULES
 
 
 EXIT_CODES = """exit codes:
@@ -14,7 +15,6 @@ EXIT_CODES = """exit codes:
 
 def add_parser(subparsers):
     import argparse
-    from .validate import FILL_RULES
     p = subparsers.add_parser(
         "render", help="draw a polygon and triangles as SVG, defects highlighted",
         formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXIT_CODES,

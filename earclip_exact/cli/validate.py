@@ -14,9 +14,8 @@ import sys
 from fractions import Fraction
 
 from ..errors import InputError
+from ..fill_rules import FILL_RULES
 from ..io.formats import polygon_from_json, read_json
-
-FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
 
 EXIT_CODES = """exit codes:

@@ -15,6 +15,8 @@ from predicates import PredicateInputError, to_fraction
 from ..errors import InputError
 
 _FLOAT_EXACT_INT = 2 ** 53  # every integer of smaller magnitude is exact in float64
+# The validator's domain: every value whose float64 rounding is finite, in every input form (float
+# arrays hold no other); larger exact values would give infinite candidate boxes (``_read_number``).
 
 
 @dataclass
@@ -82,6 +84,10 @@ def read_coordinates(obj, where):
         raise InputError(f"expected points of shape (n, 2), got shape {raw.shape}", where)
     kind = raw.dtype.kind
     if kind == "f":
+        if raw.dtype.itemsize > 8:  # long double: read every bit, as the triangulator does
+            _check_finite(raw, where)
+            xy = raw.astype(np.float64)
+            return Coordinates(xy) if (xy.astype(raw.dtype) == raw).all() else read_exact(list(raw), where)
         xy = raw.astype(np.float64, copy=False)  # read only from here on
         _check_finite(xy, where)
         if raw.dtype != np.float64 or not isinstance(obj, (list, tuple)):
