@@ -134,12 +134,12 @@ class InternalError(AssertionError):
         self.points = points
         self.loops = loops
         self.detail = message
-        self.call = None
-        self.input = None
+        self.call: str | None = None
+        self.input: dict[str, Any] | None = None
         super().__init__(f"internal error in the {stage} (a bug, please report it with the input): "
                          f"{message}" + (f"; at {list(self.where)}" if self.where else ""))
 
-    def attach_input(self, call, **arguments):
+    def attach_input(self, call: str, **arguments: Any) -> "InternalError":
         """Record the public call and its arguments (the first caller to attach wins)."""
         if self.input is None:
             self.call = call
@@ -147,7 +147,7 @@ class InternalError(AssertionError):
             self.args = (f"{self.args[0]}; the input: {self.reproduce()}",)
         return self
 
-    def reproduce(self):
+    def reproduce(self) -> str | None:
         """A Python expression that repeats the failing call, e.g. ``triangulate([[(0, 0), ...]])``.
 
         Examples

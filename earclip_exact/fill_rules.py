@@ -3,11 +3,15 @@
 One definition for the triangulator, the validator and the command line. It decides nothing
 geometric (w is computed exactly elsewhere), so the validator may share it.
 """
+from __future__ import annotations
+
+from typing import Callable
+
 from .errors import InputError
 
 FILL_RULES = ("evenodd", "nonzero", "positive", "negative", "abs_geq_two")
 
-_FILLS = {
+_FILLS: dict[str, Callable[[int], bool]] = {
     "evenodd": lambda w: w % 2 == 1,
     "nonzero": lambda w: w != 0,
     "positive": lambda w: w > 0,
@@ -16,7 +20,7 @@ _FILLS = {
 }
 
 
-def check_fill_rule(fill_rule, *, allow_none=False):
+def check_fill_rule(fill_rule: object, *, allow_none: bool = False) -> str | None:
     """Return `fill_rule` when it names a rule (or is None and `allow_none`); else raise InputError.
 
     Examples
@@ -36,7 +40,7 @@ def check_fill_rule(fill_rule, *, allow_none=False):
     return fill_rule
 
 
-def is_filled(w, fill_rule):
+def is_filled(w: int, fill_rule: str) -> bool:
     """True when winding number w belongs to the region under `fill_rule`.
 
     Examples
@@ -46,9 +50,9 @@ def is_filled(w, fill_rule):
     >>> [is_filled(w, "evenodd") for w in (-1, 0, 1, 2, 3)]
     [True, False, True, False, True]
     """
-    return _FILLS[check_fill_rule(fill_rule)](w)
+    return _FILLS[str(check_fill_rule(fill_rule))](w)
 
 
-def filling(fill_rule):
+def filling(fill_rule: str) -> "Callable[[int], bool]":
     """The rule as a function of w (checked once, for loops over many windings)."""
-    return _FILLS[check_fill_rule(fill_rule)]
+    return _FILLS[str(check_fill_rule(fill_rule))]
