@@ -1,15 +1,33 @@
-"""Scale: time against n, log-log slope, peak memory, and ratios to mapbox_earcut and Triangle.
+"""Scale: CPU time against n, log-log slope, peak memory, and ratios to mapbox_earcut and Triangle.
 
-    python benchmarks/bench_scale.py [--max-n N] [--series star holes comb spiral collinear]
+    python benchmarks/bench_scale.py [--max-n N] [--series star holes comb spiral collinear coast]
+                                     [--method auto|earclip|monotone] [--check-max-n N]
+                                     [--peer-limit S] [--no-rss]
 
 Inputs are generated with a fixed seed: random star polygons of 10^3 ... --max-n vertices; a
-square with 10^2 ... 10^4 small square holes; a long comb and a spiral (few ears); a square with
-about n exactly collinear vertices along its edges. Peak memory is tracemalloc's peak of Python
-allocations during a second triangulate call (tracing slows Python down, so the time comes from a
-first, untraced call), against the 16 bytes a vertex of float64 input coordinates.
+square with 10^2 ... 10^5 small square holes (n = 4h + 4); a long comb and a spiral (few ears);
+a square with about n exactly collinear vertices along its edges; and a coastline-like ring, a
+noisy fractal circle (radius 1 plus 1/f-spectrum noise over 2^k harmonics at n equally spaced
+angles, so the ring is simple and star-shaped but rough at every scale).
+
+Times are CPU seconds of this process (time.process_time; the machine is shared, and CPU time
+is inflated less than wall time by other load), the median of 3 runs up to 10^4 vertices and one
+run above. A peer (mapbox_earcut, Triangle) is skipped at a size where its time at the previous
+size, extrapolated with its measured slope (2 when unknown), exceeds --peer-limit seconds
+(default 60), and marked as such. Results up to --check-max-n vertices are validated (valid and
+conforming) with the independent validator; larger ones by a light edge check (every interior
+edge shared by two opposite triangles, every loop edge once).
+
+Memory beyond the input and the output arrays, two ways: tracemalloc's peak of Python and numpy
+allocations during a second call (it does not see the compiled core's C++ allocations), less the
+output triangle array; and the growth of the maximum resident set size (getrusage ru_maxrss)
+across one call in a fresh subprocess that has loaded the input from an .npz file and warmed up
+the extension first, less the output array (it sees everything, at page granularity; a peak
+lower than the baseline's shows as 0). Both are given in bytes per input vertex.
 """
 import argparse
 import math
+import statistics
 import sys
 import time
 import tracemalloc
@@ -71,63 +89,167 @@ def triangle_runner(rings):
     return lambda: triangle.triangulate(data, "p")
 
 
-def timed(fn):
-    t0 = time.perf_counter()
-    fn()
-    return time.perf_counter() - t0
+def coastline(n, seed=1):
+    """A noisy fractal circle of n vertices: r = 1 + noise with amplitude ~ 1/f (fixed seed)."""
+    rng = np.random.default_rng(seed)
+    theta = np.arange(n) * (2 * math.pi / n)
+    r = np.ones(n)
+    harmonics = 1
+    while harmonics <= n // 4:
+        for f in range(harmonics, min(2 * harmonics, n // 4 + 1)):
+            r += (0.25 / f) * rng.uniform(-1, 1) * np.cos(f * theta + rng.uniform(0, 2 * math.pi))
+        harmonics *= 2
+    r = 0.2 + 0.8 * (r - r.min()) / (r.max() - r.min())  # radii in [0.2, 1]: simple, star-shaped
+    return [np.column_stack([r * np.cos(theta), r * np.sin(theta)])]
 
 
-def run_series(name, make, sizes, check):
-    print(f"{name}:")
+def holes_n(n):
+    """A square with about n/4 square holes (indexed by vertex count)."""
+    return square_with_holes(max(1, n // 4 - 1))
+
+
+FAMILIES = {
+    "star": ("random star polygon", star_polygon),
+    "holes": ("square with n/4 - 1 square holes", holes_n),
+    "comb": ("comb (n/4 teeth)", comb),
+    "spiral": ("thick spiral strip", spiral),
+    "collinear": ("square with n/4 collinear vertices a side", collinear_square),
+    "coast": ("coastline-like noisy fractal circle", coastline),
+}
+
+
+def cpu_time(fn, repeat):
+    times = []
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fn()
+        times.append(time.process_time() - t0)
+    return statistics.median(times)
+
+
+RSS_CHILD = r"""
+import resource, sys, numpy as np
+from earclip_exact import triangulate
+triangulate([[(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)]], method=sys.argv[2])
+data = np.load(sys.argv[1])
+v, ends = data["vertices"], data["ends"]
+rings = np.split(v, ends[:-1])
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+t = triangulate(rings, method=sys.argv[2])
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print((peak - base) * 1024 - np.asarray(t.triangles).nbytes)
+"""
+
+
+def rss_delta(rings, method):
+    """Bytes of max-RSS growth across one call in a fresh subprocess, less the output array."""
+    import os
+    import subprocess
+    import tempfile
+    arrays = [np.asarray(r, dtype=np.float64) for r in rings]
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "input.npz")
+        np.savez(path, vertices=np.vstack(arrays), ends=np.cumsum([len(a) for a in arrays]))
+        out = subprocess.run([sys.executable, "-c", RSS_CHILD, path, method], capture_output=True,
+                             text=True, timeout=3600)
+    if out.returncode:
+        return None
+    return max(0, int(out.stdout.strip().splitlines()[-1]))
+
+
+class Peer:
+    """A peer's runs along one series, skipped once the extrapolated time exceeds the limit."""
+
+    def __init__(self, make_runner, limit):
+        self.make_runner, self.limit, self.rows = make_runner, limit, []
+
+    def run(self, rings, n, repeat):
+        if self.rows:
+            (n1, t1) = self.rows[-1]
+            k = (math.log(t1 / self.rows[-2][1]) / math.log(n1 / self.rows[-2][0])
+                 if len(self.rows) > 1 and self.rows[-2][1] > 0 and t1 > 0 else 2.0)
+            if t1 * (n / n1) ** max(k, 1.0) > self.limit:
+                return None
+        fn = self.make_runner(rings)
+        if fn is None:
+            return float("nan")
+        t = cpu_time(fn, repeat)
+        self.rows.append((n, t))
+        return t
+
+
+def fmt_peer(t, ours):
+    if t is None:
+        return f"{'skipped (> limit)':>28s}"
+    return f"{t:9.4f} s (ours {ours / t:7.3f}x)"
+
+
+def light_check(rings, tris):
+    from bench_methods import Prepared, edges_close_up
+    return "edges ok" if edges_close_up(Prepared(rings), np.asarray(tris)) else "EDGES BROKEN"
+
+
+def slope_of(rows):
+    rows = [(n, t) for n, t in rows if t and t > 0]
+    if len(rows) < 2:
+        return "n/a"
+    (n0, t0), (n1, t1) = rows[0], rows[-1]
+    return f"{math.log(t1 / t0) / math.log(n1 / n0):.2f}"
+
+
+def run_series(key, sizes, args):
+    label, make = FAMILIES[key]
+    print(f"{key}: {label} (method {args.method!r})", flush=True)
+    mapbox, tri = Peer(mapbox_runner, args.peer_limit), Peer(triangle_runner, args.peer_limit)
     rows = []
+    if key == "holes" and 40004 <= max(sizes):  # the issue's square with 10^4 holes
+        sizes = sorted(set(sizes) | {40004})
     for n in sizes:
         rings = make(n)
         count = sum(len(r) for r in rings)
-        t0 = time.perf_counter()
-        result = triangulate(rings)
-        ours = time.perf_counter() - t0
-        tracemalloc.start()  # a second run for memory: tracing slows Python code down
-        triangulate(rings)
-        peak = tracemalloc.get_traced_memory()[1]
+        repeat = 3 if count <= 10000 else 1
+        result = triangulate(rings, method=args.method)
+        out_bytes = np.asarray(result.triangles).nbytes
+        ours = cpu_time(lambda: triangulate(rings, method=args.method), repeat)
+        tracemalloc.start()
+        triangulate(rings, method=args.method)
+        peak = max(0, tracemalloc.get_traced_memory()[1] - out_bytes)
         tracemalloc.stop()
-        mapbox = mapbox_runner(rings)
-        tm = timed(mapbox) if mapbox else float("nan")
-        tri = triangle_runner(rings)
-        tt = timed(tri) if tri else float("nan")
-        valid = ""
-        if check:
+        rss = None if args.no_rss else rss_delta(rings, args.method)
+        tm = mapbox.run(rings, count, repeat)
+        tt = tri.run(rings, count, repeat)
+        if count <= args.check_max_n:
             report = validate(rings, result.triangles)
-            valid = "valid" if report.valid and report.conforming else "INVALID"
+            check = "valid" if report.valid and report.conforming else "INVALID"
+        else:
+            check = light_check(rings, result.triangles)
         rows.append((count, ours))
-        print(f"  n = {count:8d}  {ours:8.2f} s  peak {peak / (16 * count):6.1f}x input  "
-              f"mapbox_earcut {tm:7.3f} s (ours {ours / tm:6.1f}x)  Triangle {tt:7.3f} s "
-              f"(ours {ours / tt:6.1f}x)  {valid}", flush=True)
-    if len(rows) > 1:
-        (n0, t0), (n1, t1) = rows[0], rows[-1]
-        print(f"  log-log slope {math.log(t1 / t0) / math.log(n1 / n0):.2f} "
-              f"from n = {n0} to {n1}", flush=True)
+        rss_s = "   n/a" if rss is None else f"{rss / count:6.1f}"
+        print(f"  n = {count:8d}  {ours:8.4f} s  mem B/vertex: tracemalloc {peak / count:6.1f} "
+              f"rss {rss_s}  mapbox_earcut {fmt_peer(tm, ours)}  Triangle {fmt_peer(tt, ours)}  "
+              f"{len(result.triangles)} triangles, {check}", flush=True)
+    print(f"  log-log slope {slope_of(rows)} (ours), mapbox_earcut {slope_of(mapbox.rows)}, "
+          f"Triangle {slope_of(tri.rows)}", flush=True)
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--max-n", type=int, default=100000)
-    parser.add_argument("--series", nargs="*", default=["star", "holes", "comb", "spiral", "collinear"])
-    parser.add_argument("--no-check", action="store_true", help="skip validating each result")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--max-n", type=int, default=1000000)
+    parser.add_argument("--series", nargs="*", default=list(FAMILIES), choices=list(FAMILIES))
+    parser.add_argument("--method", default="auto", choices=["auto", "earclip", "monotone"])
+    parser.add_argument("--check-max-n", type=int, default=100000,
+                        help="validate results up to this many vertices (larger: the edge check)")
+    parser.add_argument("--peer-limit", type=float, default=60.0,
+                        help="skip a peer whose extrapolated time exceeds this (seconds)")
+    parser.add_argument("--no-rss", action="store_true", help="skip the subprocess max-RSS measurement")
     args = parser.parse_args(argv)
     sizes = [n for n in (1000, 10000, 100000, 1000000) if n <= args.max_n]
-    check = not args.no_check
-    if "star" in args.series:
-        run_series("random star polygons", star_polygon, sizes, check)
-    if "holes" in args.series:
-        run_series("square with h square holes (n = 4h + 4)", square_with_holes,
-                   [h for h in (100, 1000, 10000) if 4 * h <= args.max_n], check)
-    if "comb" in args.series:
-        run_series("comb", comb, sizes, check)
-    if "spiral" in args.series:
-        run_series("spiral", spiral, sizes, check)
-    if "collinear" in args.series:
-        run_series("square with collinear vertices", collinear_square, sizes, check)
+    t0 = time.perf_counter()
+    for key in args.series:
+        run_series(key, sizes, args)
+    print(f"(benchmark ran {time.perf_counter() - t0:.0f} s wall)")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
