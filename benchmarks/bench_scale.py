@@ -8,7 +8,7 @@ Inputs are generated with a fixed seed: random star polygons of 10^3 ... --max-n
 square with 10^2 ... 10^5 small square holes (n = 4h + 4); a long comb and a spiral (few ears);
 a square with about n exactly collinear vertices along its edges; and a coastline-like ring, a
 noisy fractal circle (radius 1 plus 1/f-spectrum noise over 2^k harmonics at n equally spaced
-angles, so the ring is simple and star-shaped but rough at every scale).
+angles, one inverse FFT, so the ring is simple and star-shaped but rough at every scale).
 
 Times are CPU seconds of this process (time.process_time; the machine is shared, and CPU time
 is inflated less than wall time by other load), the median of 3 runs up to 10^4 vertices and one
@@ -22,8 +22,10 @@ Memory beyond the input and the output arrays, two ways: tracemalloc's peak of P
 allocations during a second call (it does not see the compiled core's C++ allocations), less the
 output triangle array; and the growth of the maximum resident set size (getrusage ru_maxrss)
 across one call in a fresh subprocess that has loaded the input from an .npz file and warmed up
-the extension first, less the output array (it sees everything, at page granularity; a peak
-lower than the baseline's shows as 0). Both are given in bytes per input vertex.
+the extension first, less the output array: on Linux the high-water mark is reset just before
+the call (writing 5 to /proc/self/clear_refs) and VmHWM minus VmRSS is taken; elsewhere the
+ru_maxrss growth (which shows 0 when an earlier peak was higher). It sees every allocation, at
+page granularity. Both are given in bytes per input vertex.
 """
 import argparse
 import math
@@ -90,16 +92,17 @@ def triangle_runner(rings):
 
 
 def coastline(n, seed=1):
-    """A noisy fractal circle of n vertices: r = 1 + noise with amplitude ~ 1/f (fixed seed)."""
+    """A noisy fractal circle of n vertices: r = 1 + noise with amplitude ~ 1/f (fixed seed).
+
+    The noise has harmonics f = 1 ... n/4 with amplitude 1/f and random phases (one inverse
+    FFT); the radii are scaled into [0.2, 1], so the ring is simple and star-shaped."""
     rng = np.random.default_rng(seed)
     theta = np.arange(n) * (2 * math.pi / n)
-    r = np.ones(n)
-    harmonics = 1
-    while harmonics <= n // 4:
-        for f in range(harmonics, min(2 * harmonics, n // 4 + 1)):
-            r += (0.25 / f) * rng.uniform(-1, 1) * np.cos(f * theta + rng.uniform(0, 2 * math.pi))
-        harmonics *= 2
-    r = 0.2 + 0.8 * (r - r.min()) / (r.max() - r.min())  # radii in [0.2, 1]: simple, star-shaped
+    spectrum = np.zeros(n // 2 + 1, dtype=complex)
+    f = np.arange(1, n // 4 + 1)
+    spectrum[f] = np.exp(2j * math.pi * rng.uniform(0, 1, len(f))) / f
+    r = np.fft.irfft(spectrum, n)
+    r = 0.2 + 0.8 * (r - r.min()) / (r.max() - r.min())
     return [np.column_stack([r * np.cos(theta), r * np.sin(theta)])]
 
 
@@ -134,10 +137,23 @@ triangulate([[(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)]], method=sys.argv[2])
 data = np.load(sys.argv[1])
 v, ends = data["vertices"], data["ends"]
 rings = np.split(v, ends[:-1])
-base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+
+def status(key):
+    for line in open("/proc/self/status"):
+        if line.startswith(key):
+            return int(line.split()[1]) * 1024
+
+
+try:  # Linux: reset the high-water mark to the current RSS, so the peak is this call's
+    with open("/proc/self/clear_refs", "w") as f:
+        f.write("5")
+    base, how = status("VmRSS:"), "hwm"
+except OSError:
+    base, how = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024, "maxrss"
 t = triangulate(rings, method=sys.argv[2])
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-print((peak - base) * 1024 - np.asarray(t.triangles).nbytes)
+peak = status("VmHWM:") if how == "hwm" else resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+print(peak - base - np.asarray(t.triangles).nbytes, how)
 """
 
 
@@ -154,7 +170,7 @@ def rss_delta(rings, method):
                              text=True, timeout=3600)
     if out.returncode:
         return None
-    return max(0, int(out.stdout.strip().splitlines()[-1]))
+    return max(0, int(out.stdout.strip().splitlines()[-1].split()[0]))
 
 
 class Peer:
