@@ -107,11 +107,20 @@ def triangle_jobs(polys, repeat):
     jobs = []
     for rings in polys:
         arrays, v, ends = to_arrays(rings)
-        seg, start = [], 0
+        # Triangle crashes on repeated vertices: merge exactly equal points, drop the segments
+        # that become zero-length or repeated.
+        unique, inverse = np.unique(v, axis=0, return_inverse=True)
+        inverse = inverse.ravel()
+        seg, start, seen = [], 0, set()
         for a in arrays:
             k = len(a)
-            seg += [(start + i, start + (i + 1) % k) for i in range(k)]
+            for i in range(k):
+                p, q = int(inverse[start + i]), int(inverse[start + (i + 1) % k])
+                if p != q and (min(p, q), max(p, q)) not in seen:
+                    seen.add((min(p, q), max(p, q)))
+                    seg.append((p, q))
             start += k
+        v = unique
         try:
             holes = [list(map(float, p)) for p in hole_points(rings)]
         except Exception:  # noqa: BLE001  (a hole ours rejects: Triangle gets no hole point)

@@ -5,10 +5,11 @@
 Prints, for the earcut fixtures, the sum of per-fixture median times of earclip_exact, the
 pure-Python earcut-py port and mapbox_earcut (C++), and their ratios; then random star polygons
 of 10^3, 10^4, 10^5 vertices and a square with 10^3 square holes, with the log-log slope.
-Ratios are the figures to read: the machine is shared and absolute times drift.
+Times are CPU seconds (time.process_time), medians. Ratios are the figures to read: the machine is shared and absolute times drift.
 """
 import argparse
 import math
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -16,10 +17,22 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from common import earcut_py_runner, load_fixtures, mapbox_runner, median_time  # noqa: E402
+from common import earcut_py_runner, load_fixtures, mapbox_runner  # noqa: E402
 
 from earclip_exact import triangulate  # noqa: E402
 from earclip_exact.errors import InvalidPolygonError  # noqa: E402
+
+
+def median_time(fn, repeat=5, budget=2.0):
+    """Median CPU time (time.process_time) of fn() over up to `repeat` runs (fewer past the budget)."""
+    times = []
+    for _ in range(repeat):
+        t0 = time.process_time()
+        fn()
+        times.append(time.process_time() - t0)
+        if sum(times) > budget:
+            break
+    return statistics.median(times)
 
 
 def ours_runner(rings):
@@ -33,15 +46,22 @@ def ours_runner(rings):
 
 def fixture_table():
     totals = {"earclip_exact": 0.0, "earcut-py": 0.0, "mapbox_earcut": 0.0}
+    per_fixture = []
     for name, rings in load_fixtures().items():
-        totals["earclip_exact"] += median_time(ours_runner(rings))
+        t_ours = median_time(ours_runner(rings), repeat=9)
+        totals["earclip_exact"] += t_ours
         peer = earcut_py_runner(rings)
         if peer:
             totals["earcut-py"] += median_time(peer)
         peer = mapbox_runner(rings)
-        if peer:
-            totals["mapbox_earcut"] += median_time(peer, repeat=9)
+        t_mapbox = median_time(peer, repeat=9) if peer else float("nan")
+        totals["mapbox_earcut"] += t_mapbox if peer else 0.0
+        per_fixture.append((t_ours, t_mapbox, name, sum(len(r) for r in rings)))
     ours = totals["earclip_exact"]
+    print("fixtures that dominate earclip_exact's total (median CPU ms: ours, mapbox_earcut):")
+    for t_ours, t_mapbox, name, n in sorted(per_fixture, reverse=True)[:6]:
+        print(f"  {name:24s} n = {n:6d}  {t_ours * 1e3:8.2f}  {t_mapbox * 1e3:8.2f}  "
+              f"({100 * t_ours / ours:4.1f}% of ours)")
     print("earcut fixtures (59), sum of per-fixture medians:")
     for name, t in totals.items():
         ratio = f"{ours / t:8.2f}x" if t else "      --"
