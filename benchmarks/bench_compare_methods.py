@@ -20,8 +20,8 @@ count; minimum angle; share of the 3m angles under 10 degrees; total edge length
 once), all from ``earclip_exact.quality_report`` (floats, reporting only); and how many results
 failed (an exception) or were not valid and conforming by ``earclip_exact.validate`` (up to
 --check-max-n vertices; larger results are counted only). Triangle runs in a child process (it
-can crash the interpreter on some degenerate fixtures); a crash is counted as a failure and the
-child restarted after that polygon.
+can crash the interpreter on some degenerate fixtures); a crash, or more than 30 s on one polygon, is
+counted as a failure and the child restarted after that polygon.
 
 --quick: glyph step 20, sizes 10^3 and 10^4 only, no Triangle crash isolation beyond that.
 The machine is shared: compare columns of one run, not runs.
@@ -29,6 +29,7 @@ The machine is shared: compare columns of one run, not runs.
 import argparse
 import json
 import math
+import select
 import statistics
 import subprocess
 import sys
@@ -86,6 +87,8 @@ def hole_points(rings):
     return pts
 
 
+TRIANGLE_TIMEOUT = 30.0  # seconds a polygon before Triangle counts as failed
+
 TRIANGLE_CHILD = r"""
 import json, sys, time, numpy as np, triangle
 for line in sys.stdin:
@@ -139,7 +142,10 @@ def run_triangle(polys, repeat):
         while k < len(jobs):
             proc.stdin.write(json.dumps(jobs[k]) + "\n")
             proc.stdin.flush()
-            line = proc.stdout.readline()
+            ready, _, _ = select.select([proc.stdout], [], [], TRIANGLE_TIMEOUT)
+            line = proc.stdout.readline() if ready else ""
+            if not ready:
+                proc.kill()  # Triangle runs for minutes on some degenerate fixtures
             if not line:
                 results.append(None)  # crashed on this polygon
                 k += 1
