@@ -8,6 +8,7 @@ error message. Chunks of polygons run through ``triangulate_many`` here (``--thr
 written in input order. Exit 0 when the run finished, rejected polygons included (their statuses
 are in the output); 2 for unusable input or options.
 """
+import argparse
 import sys
 import time
 
@@ -16,17 +17,24 @@ from ..batch import triangulate_many
 from ..errors import InputError
 
 
+EXIT_CODES = """exit codes:
+  0  the run finished (rejected polygons included: their statuses are in OUT)
+  2  unusable input or options: unreadable IN, an unknown suffix, a bad option
+  3  an internal error: a bug, please report it with the input"""
+
+
 def add_parser(subparsers):
     p = subparsers.add_parser(
         "triangulate-many", help="triangulate every polygon of a GeoJSON / GeoParquet file",
+        formatter_class=argparse.RawDescriptionHelpFormatter, epilog=EXIT_CODES,
         description="Triangulate every polygon of IN and write its triangles, status and error "
                     "to OUT. IN: GeoJSON FeatureCollection (.geojson, .json), GeoJSON lines "
                     "(.geojsonl, .jsonl, .ndjson, .geojsons) or GeoParquet (.parquet); '-' reads "
                     "GeoJSON from standard input. OUT: GeoParquet (.parquet), GeoJSON lines, "
                     "GeoJSON (.geojson) or .npz (the batch arrays). Exit 0 even when some "
                     "polygons are rejected: their statuses are in the output.")
-    p.add_argument("input", metavar="IN")
-    p.add_argument("output", metavar="OUT")
+    p.add_argument("input", metavar="IN", help="the polygons: GeoJSON, GeoJSON lines or GeoParquet; '-' reads GeoJSON from standard input")
+    p.add_argument("output", metavar="OUT", help="where to write: .parquet, GeoJSON lines, .geojson or .npz (by suffix)")
     p.add_argument("--threads", type=int, default=1, help="threads (here, or per Dask task)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS",
@@ -40,8 +48,10 @@ def add_parser(subparsers):
     p.add_argument("--refine", action="store_true", help="flip to the constrained Delaunay triangulation")
     p.add_argument("--geometry-collection", action="store_true",
                    help="write each polygon's triangles as a GeometryCollection, not a MultiPolygon")
-    p.add_argument("--status-column", default="status", metavar="NAME")
-    p.add_argument("--error-column", default="error", metavar="NAME")
+    p.add_argument("--status-column", default="status", metavar="NAME",
+                   help="name of the output column holding each polygon's status (default status)")
+    p.add_argument("--error-column", default="error", metavar="NAME",
+                   help="name of the output column holding each polygon's error message (default error)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar or lines")
     p.set_defaults(run=run)
     return p
