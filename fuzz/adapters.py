@@ -17,9 +17,9 @@ import numpy as np
 from earclip_exact.peers import adapters as peers
 
 
-def run_earclip_exact(rings):
+def run_earclip_exact(rings, method=None):
     from earclip_exact import triangulate
-    return {"triangles": triangulate(rings).triangles.tolist(), "vertices": None}
+    return {"triangles": triangulate(rings, method=method).triangles.tolist(), "vertices": None}
 
 
 def run_selftest_hang(rings):
@@ -48,14 +48,17 @@ def run_selftest_wrong(rings):
 
 
 BUILTIN = {
-    "earclip_exact": run_earclip_exact,
+    "earclip_exact": run_earclip_exact,  # the default method ("auto")
+    "earclip_exact_monotone": functools.partial(run_earclip_exact, method="monotone"),
+    "earclip_exact_earclip": functools.partial(run_earclip_exact, method="earclip"),
     **{name: functools.partial(peers.run, name) for name in peers.PREPARE},  # the peers, raw input
     "selftest_hang": run_selftest_hang,
     "selftest_crash": run_selftest_crash,
     "selftest_memory": run_selftest_memory,
     "selftest_wrong": run_selftest_wrong,
 }
-PEER_MODULES = {**peers.MODULES, "earclip_exact": "earclip_exact"}
+PEER_MODULES = {**peers.MODULES, "earclip_exact": "earclip_exact",
+                "earclip_exact_monotone": "earclip_exact", "earclip_exact_earclip": "earclip_exact"}
 
 
 def resolve(name):

@@ -56,7 +56,7 @@ def build_parser():
         description="Draw polygons from the strategy families, run the target on each in a capped "
                     "worker subprocess, judge the answer with the exact validator, shrink each new "
                     "kind of failure and save it (a rings file and a .meta.json description).")
-    run.add_argument("--target", default="earclip_exact",
+    run.add_argument("--target", default="earclip_exact",  # also earclip_exact_monotone, _earclip
                      help=f"what to fuzz: a built-in target ({PEER_NAMES}) or module:function, "
                           "a function of rings importable from the current directory "
                           "(default earclip_exact)")
@@ -178,7 +178,7 @@ def run_command(args):
         print(f"  saved {path}")
     if tally.saved:
         print(f"  replay them: python -m fuzz replay {os.path.dirname(tally.saved[0])}")
-    return 1 if tally.failing and args.target == "earclip_exact" else 0
+    return 1 if tally.failing and args.target.startswith("earclip_exact") else 0
 
 
 def resolve_replay_path(path):
@@ -203,7 +203,7 @@ def replay_command(args):
     for file, target, kinds in results:
         print(f"{'FAIL' if kinds else 'pass'} {target} {os.path.basename(file)}"
               + (f" ({', '.join(kinds)})" if kinds else ""))
-        failed_ours |= bool(kinds) and target == "earclip_exact"
+        failed_ours |= bool(kinds) and target.startswith("earclip_exact")
     print(f"{len(results)} cases, {sum(1 for r in results if r[2])} failing")
     return 1 if failed_ours else 0
 

@@ -56,7 +56,7 @@ def judge(rings, outcome, family=None):
     if outcome.error_type is not None:
         return [] if expect_rejection else [f"raised:{outcome.error_type}"]
     if expect_rejection:
-        return ["accepted_ill_formed"] if outcome.target == "earclip_exact" else []
+        return ["accepted_ill_formed"] if outcome.target.startswith("earclip_exact") else []
     return judge_triangles(rings, outcome)
 
 
