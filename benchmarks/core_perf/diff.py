@@ -2,7 +2,7 @@
 the start commit's (import by path, default /tmp/old_build). Compares boundary_f64 and
 boundary_exact on polygons drawn from fuzz.strategies.cases() (all families, ill_formed too):
 loops canonicalised (each rotated to its smallest id, loops sorted), failures compared as
-(status, where), an OVERLAP's origins as a set. Usage: python perf/diff.py [examples] [old_build_dir]"""
+(status, where), an OVERLAP's origins as a set. Usage: python benchmarks/core_perf/diff.py [examples] [old_build_dir]"""
 import importlib.util
 import sys
 

@@ -1,4 +1,4 @@
-"""One input for profiling the strict pre-pass: python perf/prof.py {star100,rain,star1e5} [calls] [what]
+"""One input for profiling the strict pre-pass: python benchmarks/core_perf/prof.py {star100,rain,star1e5} [calls] [what]
 what: boundary (default) or triangulate. Run under valgrind --tool=callgrind and read the
 inclusive cost of eec::build_boundary (callgrind_annotate --inclusive=yes)."""
 import json
