@@ -106,19 +106,21 @@ def _approx(value):
 
 def _winding_by_boxes(p, edges, points, boxes):
     """Winding number at p (``winding_at``'s rule) over the candidate edges of p's row."""
-    px, py = p
-    w = 0
-    for k in boxes.row_left(px, py):
-        a, b = edges[k]
-        ay = points[a][1]
-        by = points[b][1]
-        if ay <= py < by:
-            if orient2d(points[a], points[b], p) < 0:
-                w -= 1
-        elif by <= py < ay:
-            if orient2d(points[a], points[b], p) > 0:
-                w += 1
-    return w
+    return sum(_crossing_left(p, edges[k], points) for k in boxes.row_left(p[0], p[1]))
+
+
+def _crossing_left(p, edge, points):
+    """-1, 0 or +1: what directed `edge` adds to the winding number at p (it crosses the
+    horizontal line through p strictly left of p, half-open at its ends)."""
+    a, b = edge
+    py = p[1]
+    ay = points[a][1]
+    by = points[b][1]
+    if ay <= py < by:
+        return -1 if orient2d(points[a], points[b], p) < 0 else 0
+    if by <= py < ay:
+        return 1 if orient2d(points[a], points[b], p) > 0 else 0
+    return 0
 
 
 def _edges_through(base, edges, points, boxes):
@@ -207,15 +209,7 @@ def winding_at(p, edges, points, grid):
             if k in seen:
                 continue
             seen.add(k)
-            a, b = edges[k]
-            ay = points[a][1]
-            by = points[b][1]
-            if ay <= py < by:
-                if orient2d(points[a], points[b], p) < 0:
-                    w -= 1
-            elif by <= py < ay:
-                if orient2d(points[a], points[b], p) > 0:
-                    w += 1
+            w += _crossing_left(p, edges[k], points)
     return w
 
 
